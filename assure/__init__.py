@@ -1,0 +1,1 @@
+"""assure: safety assurance for a learned drone navigator."""

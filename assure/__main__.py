@@ -1,0 +1,5 @@
+import sys
+
+from assure.cli import main
+
+sys.exit(main())

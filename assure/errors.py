@@ -1,0 +1,26 @@
+"""Error types a person sees: each carries its exit code and a one-line message."""
+
+from __future__ import annotations
+
+
+class AssureError(Exception):
+    """Base of every error the CLI reports as one line (never a traceback)."""
+
+    exit_code: int = 2
+
+
+class InputError(AssureError):
+    """Bad input: a file, a field or an argument. Exit code 2.
+
+    Messages name the file (or argument), the field and the fix.
+    """
+
+    exit_code = 2
+
+
+class LayoutError(InputError):
+    """A layout or suite that breaks the layout contract of DESIGN.md."""
+
+
+class IntegrityError(InputError):
+    """A file whose content does not match its recorded hash, or is not what it claims."""

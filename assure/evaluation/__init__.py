@@ -1,0 +1,1 @@
+"""The batched evaluator: navigators over suites or random configurations, and metrics."""

@@ -1,0 +1,55 @@
+"""Aggregates over episode records: the paper's success counts, rewards, lengths; SPL."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from assure.evaluation.runner import EvalResult
+from assure.world.geometry import UNREACHABLE
+
+
+def summarize(result: EvalResult) -> dict[str, Any]:
+    """Counts by outcome, solvable episodes, reward and length statistics, SPL."""
+    c = result.columns
+    outcome, steps = c["outcome"], c["steps"].astype(np.float64)
+    solvable = c["optimal"] != UNREACHABLE
+    success = outcome == "success"
+    q1, median, q3 = np.percentile(steps, [25, 50, 75]) if len(steps) else (np.nan,) * 3
+    out: dict[str, Any] = {
+        "navigator": result.navigator,
+        "deterministic": result.deterministic,
+        "episodes": len(result),
+        "successes": int(success.sum()),
+        "collisions": int((outcome == "collision").sum()),
+        "timeouts": int((outcome == "timeout").sum()),
+        "halted": int((outcome == "halted").sum()),
+        "solvable": int(solvable.sum()),
+        "halted_unsolvable": int(((outcome == "halted") & ~solvable).sum()),
+        "success_rate_solvable": _ratio(int((success & solvable).sum()), int(solvable.sum())),
+        "mean_reward": float(c["reward"].mean()),
+        "mean_length": float(steps.mean()),
+        "median_length": float(median),
+        "length_q1": float(q1),
+        "length_q3": float(q3),
+        "mean_success_length": float(steps[success].mean()) if success.any() else None,
+        "spl": spl(result),
+    }
+    return out
+
+
+def spl(result: EvalResult) -> float:
+    """Success weighted by path length, over solvable episodes (Anderson et al., 2018)."""
+    c = result.columns
+    solvable = c["optimal"] != UNREACHABLE
+    if not solvable.any():
+        return float("nan")
+    opt = c["optimal"][solvable].astype(np.float64)
+    steps = c["steps"][solvable].astype(np.float64)
+    ok = c["outcome"][solvable] == "success"
+    return float(np.mean(np.where(ok, opt / np.maximum(steps, opt), 0.0)))
+
+
+def _ratio(num: int, den: int) -> float | None:
+    return num / den if den else None

@@ -1,0 +1,126 @@
+"""Run a navigator over many episodes at once and keep one record per episode."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+
+from assure.navigators.base import Navigator
+from assure.world.actions import DEFAULT_MAX_STEPS, OUTCOME_NAMES
+from assure.world.batch import LayoutBatch, group_by_size
+from assure.world.geometry import shortest_lengths
+from assure.world.gridbatch import GridBatch, View
+from assure.world.layout import Layout
+from assure.world.sampling import check_config, sample_layouts
+
+BATCH = 2000
+"""Episodes stepped together; bounds memory on large grids."""
+
+
+class Disturbance(Protocol):
+    """A fault model between the world and the navigator (sensor faults, wind, ...)."""
+
+    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+        """What the navigator sees instead of the truth."""
+
+    def perturb_actions(
+        self, actions: np.ndarray, view: View, rng: np.random.Generator
+    ) -> np.ndarray:
+        """What the world executes instead of the commanded moves."""
+
+
+@dataclass
+class EvalResult:
+    """Per-episode columns of one evaluation (equal-length numpy arrays)."""
+
+    navigator: str
+    deterministic: bool
+    columns: dict[str, np.ndarray] = field(default_factory=dict)
+
+    def __len__(self) -> int:
+        return len(self.columns["outcome"]) if self.columns else 0
+
+    def records(self) -> list[dict[str, Any]]:
+        """One JSON-ready dict per episode."""
+        keys = list(self.columns)
+        return [
+            {k: _plain(self.columns[k][i]) for k in keys} for i in range(len(self))
+        ]
+
+
+def _plain(value: Any) -> Any:
+    return value.item() if isinstance(value, np.generic) else value
+
+
+def run_batch(
+    navigator: Navigator,
+    layouts: LayoutBatch,
+    *,
+    deterministic: bool = False,
+    seed: int = 0,
+    max_steps: int = DEFAULT_MAX_STEPS,
+    disturbance: Disturbance | None = None,
+) -> dict[str, np.ndarray]:
+    """Step every layout's episode to its end; columns of per-episode results."""
+    rng = np.random.default_rng([seed, 1])
+    world = GridBatch(layouts, max_steps=max_steps)
+    view = world.view()
+    state = navigator.initial_state(len(world), view)
+    while not world.done.all():
+        seen = disturbance.perturb_view(view, rng) if disturbance else view
+        actions, state = navigator.predict(seen, state, deterministic, rng)
+        if disturbance:
+            actions = disturbance.perturb_actions(actions, view, rng)
+        world.step(actions)
+        view = world.view()
+    columns = {
+        "layout": np.asarray(world.labels, dtype=object),
+        "size": np.full(len(world), layouts.size[0]),
+        "obstacles": layouts.blocked.sum(axis=(1, 2)),
+        "outcome": np.asarray(OUTCOME_NAMES, dtype=object)[world.outcome],
+        "steps": world.steps.copy(),
+        "reward": world.returns.copy(),
+        "optimal": shortest_lengths(layouts.blocked, layouts.start, layouts.goal),
+    }
+    columns.update(navigator.episode_stats(state))
+    return columns
+
+
+def _concat(parts: Sequence[dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
+    return {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+
+
+def evaluate_config(
+    navigator: Navigator,
+    size: int,
+    n_obstacles: int,
+    episodes: int,
+    seed: int,
+    **kwargs: Any,
+) -> EvalResult:
+    """``episodes`` random layouts of size x size with k obstacles (the paper's protocol)."""
+    check_config((size, size), n_obstacles)
+    layouts = sample_layouts((size, size), n_obstacles, episodes, seed)
+    parts = [
+        run_batch(navigator, layouts.subset(slice(i, i + BATCH)), seed=seed + i, **kwargs)
+        for i in range(0, episodes, BATCH)
+    ]
+    return EvalResult(navigator.name, kwargs.get("deterministic", False), _concat(parts))
+
+
+def evaluate_layouts(
+    navigator: Navigator, layouts: Sequence[Layout], seed: int = 0, **kwargs: Any
+) -> EvalResult:
+    """Every layout of a suite once, batched by grid size; records in suite order."""
+    order, parts = [], []
+    for idx, batch in group_by_size(layouts):
+        for i in range(0, len(idx), BATCH):
+            parts.append(run_batch(navigator, batch.subset(slice(i, i + BATCH)), seed=seed + i, **kwargs))
+            order.extend(idx[i : i + BATCH])
+    columns = _concat(parts)
+    inverse = np.argsort(np.asarray(order), kind="stable")
+    columns = {k: v[inverse] for k, v in columns.items()}
+    return EvalResult(navigator.name, kwargs.get("deterministic", False), columns)

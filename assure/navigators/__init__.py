@@ -1,0 +1,1 @@
+"""Navigators: one protocol (base.Navigator), baselines, and the registry of names."""

@@ -1,0 +1,1 @@
+"""The Grid-World: layouts, sampling, geometry, GridBatch, gymnasium and SB3 adapters."""

@@ -1,0 +1,135 @@
+"""GridBatch: B Grid-World episodes stepped together in numpy.
+
+Semantics (DESIGN.md): each move costs ``-1 / longest_path``; reaching the goal adds +1 and
+ends the episode (``success``); a move into an obstacle or off the grid adds -1, leaves the
+drone where it was and ends the episode (``collision``); HALT ends it with no reward
+(``halted``); after ``max_steps`` moves a running episode is truncated (``timeout``).
+Finished episodes ignore further actions until they are loaded again.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from assure.world.actions import (
+    COLLISION,
+    DEFAULT_MAX_STEPS,
+    HALT,
+    HALTED,
+    MOVES,
+    RUNNING,
+    SUCCESS,
+    TIMEOUT,
+    step_penalty,
+)
+from assure.world.batch import LayoutBatch
+
+
+@dataclass(frozen=True)
+class View:
+    """What a navigator may know at one step, for B drones."""
+
+    obs: np.ndarray
+    """The paper's observation (B, 6) float32: blocked N, E, S, W, then dx, dy to the goal."""
+    position: np.ndarray
+    """GPS position (B, 2) int (may be noisy under a fault model)."""
+    goal: np.ndarray
+    """Goal cell (B, 2) int."""
+    size: tuple[int, int]
+    """Grid width and height."""
+
+    @property
+    def blocked(self) -> np.ndarray:
+        """Sensed blocked neighbours (B, 4) bool, N, E, S, W."""
+        return self.obs[:, :4] > 0.5
+
+
+def observe(padded: np.ndarray, pos: np.ndarray, goal: np.ndarray) -> np.ndarray:
+    """Observations from a border-padded obstacle grid (off-grid counts as blocked)."""
+    rows = np.arange(pos.shape[0])[:, None]
+    nb = pos[:, None, :] + MOVES[None, :, :] + 1
+    obs = np.empty((pos.shape[0], 6), dtype=np.float32)
+    obs[:, :4] = padded[rows, nb[..., 0], nb[..., 1]]
+    delta = (goal - pos).astype(np.float32)
+    scale = np.maximum(np.abs(delta).max(axis=1, keepdims=True), 1.0)
+    obs[:, 4:] = delta / scale
+    return obs
+
+
+class GridBatch:
+    """Vectorised stepping of one episode per layout of a LayoutBatch."""
+
+    def __init__(self, layouts: LayoutBatch, max_steps: int = DEFAULT_MAX_STEPS) -> None:
+        n = len(layouts)
+        w, h = layouts.size
+        self.size = (w, h)
+        self.max_steps = max_steps
+        self.penalty = step_penalty(self.size)
+        self.padded = np.ones((n, w + 2, h + 2), dtype=bool)
+        self.pos = np.zeros((n, 2), dtype=np.int64)
+        self.goal = np.zeros((n, 2), dtype=np.int64)
+        self.steps = np.zeros(n, dtype=np.int64)
+        self.returns = np.zeros(n, dtype=np.float64)
+        self.outcome = np.zeros(n, dtype=np.int8)
+        self.labels = list(layouts.labels)
+        self.load(np.arange(n), layouts)
+
+    def __len__(self) -> int:
+        return self.pos.shape[0]
+
+    @property
+    def blocked(self) -> np.ndarray:
+        """True obstacle grid (B, W, H)."""
+        return self.padded[:, 1:-1, 1:-1]
+
+    @property
+    def done(self) -> np.ndarray:
+        return self.outcome != RUNNING
+
+    def load(self, index: np.ndarray, layouts: LayoutBatch) -> None:
+        """Start fresh episodes at ``index`` on the given layouts (same grid size)."""
+        if layouts.size != self.size:
+            raise ValueError(f"layouts of size {layouts.size} in a batch of size {self.size}")
+        self.padded[index, 1:-1, 1:-1] = layouts.blocked
+        self.pos[index] = layouts.start
+        self.goal[index] = layouts.goal
+        self.steps[index] = 0
+        self.returns[index] = 0.0
+        self.outcome[index] = RUNNING
+        for i, label in zip(np.atleast_1d(index), layouts.labels, strict=True):
+            self.labels[int(i)] = label
+
+    def observe(self) -> np.ndarray:
+        return observe(self.padded, self.pos, self.goal)
+
+    def view(self) -> View:
+        return View(self.observe(), self.pos.copy(), self.goal.copy(), self.size)
+
+    def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Apply one action per episode; returns (rewards, terminated, truncated).
+
+        Only episodes running before the call move, earn reward or end.
+        """
+        actions = np.asarray(actions, dtype=np.int64)
+        active = ~self.done
+        halt = active & (actions == HALT)
+        moving = active & ~halt
+        rewards = np.where(moving, self.penalty, 0.0)
+        target = self.pos + MOVES[np.where(moving, actions, 0) % 4]
+        hit = moving & self.padded[np.arange(len(self)), target[:, 0] + 1, target[:, 1] + 1]
+        go = moving & ~hit
+        self.pos[go] = target[go]
+        self.steps[moving] += 1
+        arrived = go & (self.pos == self.goal).all(axis=1)
+        rewards[arrived] += 1.0
+        rewards[hit] -= 1.0
+        self.returns += rewards
+        self.outcome[arrived] = SUCCESS
+        self.outcome[hit] = COLLISION
+        self.outcome[halt] = HALTED
+        truncated = moving & ~arrived & ~hit & (self.steps >= self.max_steps)
+        self.outcome[truncated] = TIMEOUT
+        terminated = arrived | hit | halt
+        return rewards, terminated, truncated

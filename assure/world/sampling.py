@@ -1,0 +1,106 @@
+"""The paper's random layouts, drawn in vectorised chunks from a seed.
+
+Per layout: ``k`` distinct obstacle cells uniformly at random, then the goal and then the
+start on distinct free cells, uniformly. A stream of layouts is fixed by (size, k, seed):
+layout ``i`` of the stream is always the same, which lets a training run's layouts be
+regenerated exactly from a small spec instead of being stored.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from assure.errors import InputError
+from assure.world.batch import LayoutBatch
+from assure.world.layout import Layout
+
+CHUNK = 512
+"""Layouts drawn per random call. Part of the stream's definition: changing it changes
+which layouts a seed gives."""
+
+
+@dataclass(frozen=True)
+class SamplerSpec:
+    """What fixes a stream of random layouts."""
+
+    size: tuple[int, int]
+    """Grid width and height."""
+    n_obstacles: int
+    """Obstacles per layout."""
+    seed: int
+    """Seed of the stream."""
+
+    def __post_init__(self) -> None:
+        check_config(self.size, self.n_obstacles)
+
+
+def check_config(size: tuple[int, int], n_obstacles: int) -> None:
+    """Refuse a configuration that cannot hold k obstacles plus a start and a goal."""
+    w, h = size
+    if w < 1 or h < 1:
+        raise InputError(f"grid size {w}x{h}: both sides must be at least 1")
+    if n_obstacles < 0:
+        raise InputError(f"obstacles {n_obstacles}: must be zero or more")
+    if n_obstacles + 2 > w * h:
+        raise InputError(
+            f"obstacles {n_obstacles}: a {w}x{h} grid holds at most {w * h - 2} "
+            "besides the start and the goal"
+        )
+
+
+def _draw_chunk(rng: np.random.Generator, size: tuple[int, int], k: int) -> tuple[np.ndarray, ...]:
+    w, h = size
+    keys = rng.random((CHUNK, w * h))
+    # Positions k and k+1 sorted, all before them smaller: the same as a full permutation
+    # for what is used here, at a fraction of a sort's cost.
+    order = np.argpartition(keys, [k, k + 1], axis=1)
+    obstacles = order[:, :k]
+    goal_idx, start_idx = order[:, k], order[:, k + 1]
+    blocked = np.zeros((CHUNK, w * h), dtype=bool)
+    np.put_along_axis(blocked, obstacles, True, axis=1)
+    goal = np.stack(np.divmod(goal_idx, h), axis=1)
+    start = np.stack(np.divmod(start_idx, h), axis=1)
+    return blocked.reshape(CHUNK, w, h), start, goal
+
+
+class LayoutStream:
+    """An endless, reproducible sequence of random layouts of one configuration."""
+
+    def __init__(self, spec: SamplerSpec) -> None:
+        self.spec = spec
+        self._rng = np.random.default_rng(spec.seed)
+        self._buffer: tuple[np.ndarray, ...] | None = None
+        self._pos = CHUNK
+        self.n_drawn = 0
+        """How many layouts have been taken so far."""
+
+    def take(self, n: int) -> LayoutBatch:
+        """The next ``n`` layouts of the stream, labelled ``"<seed>:<index>"``."""
+        parts, first = [], self.n_drawn
+        while n > 0:
+            if self._pos == CHUNK:
+                self._buffer = _draw_chunk(self._rng, self.spec.size, self.spec.n_obstacles)
+                self._pos = 0
+            m = min(n, CHUNK - self._pos)
+            parts.append([a[self._pos : self._pos + m] for a in self._buffer])
+            self._pos += m
+            n -= m
+            self.n_drawn += m
+        blocked, start, goal = (np.concatenate(p) for p in zip(*parts, strict=True))
+        labels = tuple(f"{self.spec.seed}:{i}" for i in range(first, self.n_drawn))
+        return LayoutBatch(blocked, start, goal, labels)
+
+
+def sample_layouts(size: tuple[int, int], n_obstacles: int, n: int, seed: int) -> LayoutBatch:
+    """The first ``n`` layouts of the stream (size, k, seed)."""
+    if n < 1:
+        raise InputError(f"episodes {n}: must be at least 1")
+    return LayoutStream(SamplerSpec(tuple(size), n_obstacles, seed)).take(n)
+
+
+def sample_layout(size: tuple[int, int], n_obstacles: int, seed: int) -> Layout:
+    """One layout: the first of its seed's stream, with the seed recorded."""
+    lay = sample_layouts(size, n_obstacles, 1, seed).layout(0)
+    return Layout.create(list(lay.size), lay.obstacles, lay.start, lay.goal, seed=seed)
