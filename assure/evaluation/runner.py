@@ -118,7 +118,8 @@ def evaluate_layouts(
     order, parts = [], []
     for idx, batch in group_by_size(layouts):
         for i in range(0, len(idx), BATCH):
-            parts.append(run_batch(navigator, batch.subset(slice(i, i + BATCH)), seed=seed + i, **kwargs))
+            chunk = batch.subset(slice(i, i + BATCH))
+            parts.append(run_batch(navigator, chunk, seed=seed + i, **kwargs))
             order.extend(idx[i : i + BATCH])
     columns = _concat(parts)
     inverse = np.argsort(np.asarray(order), kind="stable")

@@ -31,21 +31,52 @@ def distance_fields(
     """
     n = blocked.shape[0]
     dist = np.full(blocked.shape, UNREACHABLE, dtype=np.int32)
-    free = ~blocked
-    frontier = np.zeros_like(blocked)
-    frontier[np.arange(n), goal[:, 0], goal[:, 1]] = True
-    frontier &= free
-    reached = frontier.copy()
-    rows = np.arange(n)
+    front = np.zeros_like(blocked)
+    front[np.arange(n), goal[:, 0], goal[:, 1]] = True
+    front &= ~blocked
+    rows, work = np.arange(n), _Wavefront(~blocked, dist, front, until)
     d = 0
-    while frontier.any():
-        dist[frontier] = d
-        if until is not None:
-            frontier[reached[rows, until[:, 0], until[:, 1]]] = False
-        frontier = _dilate(frontier) & free & ~reached
-        reached |= frontier
+    while True:
+        work.dist[work.front] = d
+        alive = work.alive()
+        if not alive.any():
+            break
+        if alive.sum() < len(rows) // 2:
+            # Grids whose wave has finished drop out, so a few long waves do not make
+            # every grid in the batch pay for their length.
+            dist[rows] = work.dist
+            rows, work = rows[alive], work.keep(alive)
+        else:
+            work.front[~alive] = False
+        work.advance()
         d += 1
+    dist[rows] = work.dist
     return dist
+
+
+class _Wavefront:
+    """Working arrays of the grids whose breadth-first wave is still running."""
+
+    def __init__(self, free, dist, front, until) -> None:
+        self.free, self.dist, self.front, self.until = free, dist, front, until
+        self.reached = front.copy()
+
+    def alive(self) -> np.ndarray:
+        alive = self.front.any(axis=(1, 2))
+        if self.until is not None:
+            idx = np.arange(len(alive))
+            alive &= ~self.reached[idx, self.until[:, 0], self.until[:, 1]]
+        return alive
+
+    def keep(self, mask: np.ndarray) -> _Wavefront:
+        until = None if self.until is None else self.until[mask]
+        out = _Wavefront(self.free[mask], self.dist[mask], self.front[mask], until)
+        out.reached = self.reached[mask]
+        return out
+
+    def advance(self) -> None:
+        self.front = _dilate(self.front) & self.free & ~self.reached
+        self.reached |= self.front
 
 
 def shortest_lengths(blocked: np.ndarray, start: np.ndarray, goal: np.ndarray) -> np.ndarray:

@@ -15,6 +15,7 @@ import numpy as np
 from assure.errors import LayoutError
 
 Cell = tuple[int, int]
+_CONTENT_KEYS = ("size", "obstacles", "start", "goal")
 _KNOWN_KEYS = {"size", "obstacles", "start", "goal", "id", "tags", "seed"}
 
 
@@ -84,7 +85,7 @@ class Layout:
     @property
     def content_hash(self) -> str:
         """sha256 of the canonical content (size, obstacles, start, goal; not id/tags/seed)."""
-        canon = {k: v for k, v in self.to_dict().items() if k in ("size", "obstacles", "start", "goal")}
+        canon = {k: v for k, v in self.to_dict().items() if k in _CONTENT_KEYS}
         text = json.dumps(canon, separators=(",", ":"), sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()
 
@@ -123,7 +124,9 @@ def _is_int(value: Any) -> bool:
 
 def _pair(value: Any, where: str, name: str, lo: int = 0) -> Cell:
     if not (isinstance(value, list | tuple) and len(value) == 2 and all(map(_is_int, value))):
-        raise LayoutError(f"{where}: field '{name}' must be a pair of integers [x, y], got {value!r}")
+        raise LayoutError(
+            f"{where}: field '{name}' must be a pair of integers [x, y], got {value!r}"
+        )
     x, y = int(value[0]), int(value[1])
     if x < lo or y < lo:
         raise LayoutError(f"{where}: field '{name}' {[x, y]} must be at least {lo}")

@@ -1,0 +1,1 @@
+"""The campaign behind ``assure run-campaign``: config, work units, store, phases, outputs."""

@@ -1,0 +1,132 @@
+"""The campaign definition (YAML), validated with clear one-line errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from assure.errors import InputError
+
+ShieldMode = Literal["off", "mask", "mask+rta"]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class PaperConfigs(_Strict):
+    """The paper's random-layout protocol (Tables 1 and 2)."""
+
+    configurations: list[tuple[int, int]] = Field(min_length=1)
+    """(grid size, obstacles) pairs."""
+    episodes: int = Field(2000, ge=1)
+    """Episodes per configuration."""
+
+
+class SuiteEntry(_Strict):
+    """A layout suite: a file, or generated from a scenario-suite YAML."""
+
+    name: str
+    file: str | None = None
+    generate: str | None = None
+
+    @field_validator("generate")
+    @classmethod
+    def _one_source(cls, v: str | None, info: Any) -> str | None:
+        if (v is None) == (info.data.get("file") is None):
+            raise ValueError("give exactly one of 'file' or 'generate'")
+        return v
+
+
+class NavigatorEntry(_Strict):
+    """A navigator to evaluate and the shield modes to evaluate it under."""
+
+    name: str
+    """Baseline name or policy folder."""
+    shields: list[ShieldMode] = ["off"]
+    optional: bool = False
+    """Skip (with a note) instead of failing when a policy folder is missing."""
+
+
+class FaultStudy(_Strict):
+    """Collision and success rates as fault probabilities grow."""
+
+    navigators: list[str]
+    shields: list[ShieldMode] = ["off", "mask"]
+    settings: list[str] = Field(min_length=1)
+    """Fault specs, e.g. ``sensor-miss=0.05``."""
+    size: int = Field(32, ge=2)
+    obstacles: int = Field(128, ge=0)
+    episodes: int = Field(500, ge=1)
+
+
+class Falsification(_Strict):
+    navigators: list[str]
+    shield: ShieldMode = "off"
+    size: int = Field(16, ge=4)
+    budget_s: float = Field(20.0, gt=0)
+
+
+class Quick(_Strict):
+    """Overrides of ``--quick``: a smoke run of every phase."""
+
+    episodes: int = Field(50, ge=1)
+    configurations: list[tuple[int, int]] | None = None
+    fault_episodes: int = Field(50, ge=1)
+    falsify_budget_s: float = Field(3.0, gt=0)
+    suite_limit: int = Field(40, ge=1)
+    """At most this many layouts of each suite."""
+    distinct_train_limit: int = Field(200_000, ge=1)
+    """At most this many regenerated training layouts per lesson."""
+
+
+class CampaignConfig(_Strict):
+    """Everything one campaign run does."""
+
+    name: str = "campaign"
+    root: str = "."
+    """Folder that relative paths in this file start from, itself relative to the file."""
+    seed: int = 0
+    max_steps: int = Field(1000, ge=1)
+    deterministic: bool = False
+    chunk: int = Field(500, ge=1)
+    """Episodes per work unit: the grain of resume and of parallel work."""
+    workers: int = Field(1, ge=1)
+    backend: Literal["local", "ray"] = "local"
+    navigators: list[NavigatorEntry] = Field(min_length=1)
+    paper: PaperConfigs | None = None
+    suites: list[SuiteEntry] = []
+    faults: FaultStudy | None = None
+    falsification: Falsification | None = None
+    distinctness_train: list[str] = []
+    """Training-set specs (training_set.json) to check the test suites against."""
+    coverage_suite: str | None = None
+    """Scenario-suite YAML whose declared bins the edge-case suite must cover."""
+    ffa: str = "assure/data/ffa.yaml"
+    requirements: str = "assure/data/requirements.yaml"
+    output: str = "reports/latest"
+    quick: Quick = Quick()
+
+
+def load_campaign(path: str | Path) -> CampaignConfig:
+    """Read and validate a campaign YAML; errors name the file and the key."""
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such campaign file (see scenarios/campaign.yaml)") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = f" at line {mark.line + 1}" if mark else ""
+        raise InputError(f"{path}: not valid YAML{line}") from None
+    if not isinstance(data, dict):
+        raise InputError(f"{path}: expected a mapping of campaign keys")
+    try:
+        return CampaignConfig.model_validate(data)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        key = ".".join(str(p) for p in err["loc"]) or "(top level)"
+        raise InputError(f"{path}: key '{key}': {err['msg']}") from None

@@ -1,0 +1,106 @@
+"""From a campaign config to the list of work units (what to evaluate)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from assure.campaign.config import CampaignConfig
+from assure.campaign.units import Unit, file_source, random_source, split
+from assure.errors import InputError
+from assure.fileio import sha256_file
+from assure.navigators.registry import BASELINES
+
+
+@dataclass(frozen=True)
+class PreparedSuite:
+    """A test suite as the campaign evaluates it."""
+
+    name: str
+    path: Path
+    sha256: str
+    n_layouts: int
+
+
+def paper_seed(base: int, size: int, k: int) -> int:
+    """Layout seed of one paper configuration: the same layouts for every navigator."""
+    return base * 1_000_003 + size * 1_000 + k
+
+
+def paper_configs(cfg: CampaignConfig, quick: bool) -> tuple[list[tuple[int, int]], int]:
+    if cfg.paper is None:
+        return [], 0
+    configs = cfg.paper.configurations
+    if quick and cfg.quick.configurations is not None:
+        configs = cfg.quick.configurations
+    return [tuple(c) for c in configs], cfg.quick.episodes if quick else cfg.paper.episodes
+
+
+def available_navigators(
+    cfg: CampaignConfig, root: Path
+) -> tuple[list[tuple[str, list[str]]], list[str]]:
+    """(name as given, shields) for each navigator to run, and notes on the skipped ones."""
+    chosen, notes = [], []
+    for entry in cfg.navigators:
+        name = entry.name
+        if name not in BASELINES and not (root / name / "manifest.json").is_file():
+            if entry.optional:
+                notes.append(f"navigator {name}: no policy folder at {root / name}; skipped")
+                continue
+            raise InputError(f"navigator {name!r}: no baseline of that name and no "
+                             f"{root / name}/manifest.json; train it or mark it optional")
+        chosen.append((name, list(entry.shields)))
+    return chosen, notes
+
+
+def navigator_path(name: str, root: Path) -> str:
+    return name if name in BASELINES else str(root / name)
+
+
+def plan_units(
+    cfg: CampaignConfig, root: Path, suites: list[PreparedSuite], quick: bool
+) -> tuple[list[Unit], list[str]]:
+    """Every unit of the evaluation phases, in a fixed order."""
+    navigators, notes = available_navigators(cfg, root)
+    configs, episodes = paper_configs(cfg, quick)
+    units: list[Unit] = []
+    for name, shields in navigators:
+        for shield in shields:
+            base = {"navigator": navigator_path(name, root), "shield": shield, "fault": "none",
+                    "deterministic": cfg.deterministic, "max_steps": cfg.max_steps}
+            for size, k in configs:
+                src = random_source(size, k, paper_seed(cfg.seed, size, k), episodes)
+                units += split({**base, "suite": f"paper-{size}-{k}", "source": src},
+                               episodes, cfg.chunk)
+            for suite in suites:
+                src = file_source(str(suite.path), suite.sha256)
+                units += split({**base, "suite": suite.name, "source": src},
+                               suite.n_layouts, cfg.chunk)
+    units += _fault_units(cfg, navigators, quick, root)
+    return units, notes
+
+
+def _fault_units(
+    cfg: CampaignConfig, navigators: list[tuple[str, list[str]]], quick: bool, root: Path
+) -> list[Unit]:
+    study = cfg.faults
+    if study is None:
+        return []
+    present = {name for name, _ in navigators}
+    episodes = cfg.quick.fault_episodes if quick else study.episodes
+    src = random_source(study.size, study.obstacles,
+                        paper_seed(cfg.seed + 1, study.size, study.obstacles), episodes)
+    units: list[Unit] = []
+    for name in (n for n in study.navigators if n in present):
+        for shield in study.shields:
+            for fault in ["none", *study.settings]:
+                template = {"navigator": navigator_path(name, root), "shield": shield,
+                            "fault": fault,
+                            "suite": f"fault-{study.size}-{study.obstacles}", "source": src,
+                            "deterministic": cfg.deterministic, "max_steps": cfg.max_steps}
+                units += split(template, episodes, cfg.chunk)
+    return units
+
+
+def prepared_from_file(name: str, path: Path, n_layouts: int) -> PreparedSuite:
+    return PreparedSuite(name, path, sha256_file(path), n_layouts)

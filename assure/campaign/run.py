@@ -1,0 +1,101 @@
+"""``run_campaign``: evaluate, check, and write report.html, evidence.json, junit.xml."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import sys
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from assure.campaign import phases
+from assure.campaign.aggregate import collect_runs
+from assure.campaign.backends import get_backend
+from assure.campaign.config import CampaignConfig, load_campaign
+from assure.campaign.plan import plan_units
+from assure.campaign.store import ResultStore
+from assure.errors import InputError
+from assure.fileio import atomic_write_json
+
+Progress = Callable[[str, int, int], None]
+
+
+@dataclass(frozen=True)
+class CampaignOutcome:
+    """What a campaign run produced."""
+
+    out_dir: Path
+    """Folder holding report.html, evidence.json, junit.xml, results.json, campaign.sqlite."""
+    results: dict[str, Any]
+    """The results contract (results.json)."""
+    evidence: dict[str, Any] | None
+    """evidence.json's content, None if the safety case could not be checked."""
+    notes: list[str] = field(default_factory=list)
+    """What was skipped and why."""
+    n_units_run: int = 0
+    """Work units evaluated by this run (the rest came from the store)."""
+
+
+def run_campaign(
+    config_path: str | Path,
+    *,
+    quick: bool = False,
+    out: str | Path | None = None,
+    backend: str | None = None,
+    workers: int | None = None,
+    progress: Progress | None = None,
+) -> CampaignOutcome:
+    config_path = Path(config_path)
+    cfg = load_campaign(config_path)
+    root = (config_path.parent / cfg.root).resolve()
+    out_dir = Path(out) if out is not None else root / cfg.output
+    store = ResultStore(out_dir / "campaign.sqlite")
+    try:
+        if not store.check_config(_fingerprint(cfg, quick)):
+            raise InputError(
+                f"--out {out_dir}: holds results of another campaign config; "
+                "choose another --out or delete the folder"
+            )
+        return _run(cfg, config_path, root, out_dir, store, quick, backend, workers, progress)
+    finally:
+        store.close()
+
+
+def _run(
+    cfg: CampaignConfig, config_path: Path, root: Path, out_dir: Path, store: ResultStore,
+    quick: bool, backend: str | None, workers: int | None, progress: Progress | None,
+) -> CampaignOutcome:
+    suites, tags = phases.prepare_suites(cfg, root, out_dir, quick)
+    units, notes = plan_units(cfg, root, suites, quick)
+    done = store.done_keys()
+    pending = [u for u in units if u.key not in done]
+    run_units = get_backend(backend or cfg.backend)
+    report = progress or (lambda *_: None)
+    for i, (unit, columns) in enumerate(run_units(pending, workers or cfg.workers), start=1):
+        store.put(unit.key, unit.spec(), columns)
+        report("evaluate", i, len(pending))
+    results = {
+        "campaign": cfg.name,
+        "quick": quick,
+        "runs": collect_runs(units, store, root, tags),
+        "notes": notes,
+    }
+    results.update(phases.analyses(cfg, root, out_dir, suites, store, quick, notes))
+    results["inputs"] = phases.input_hashes(cfg, config_path, root, suites)
+    results["code_version"] = phases.code_version()
+    atomic_write_json(out_dir / "results.json", results)
+    evidence = phases.safety_case(cfg, root, out_dir, results, notes)
+    return CampaignOutcome(out_dir, results, evidence, notes, len(pending))
+
+
+def _fingerprint(cfg: CampaignConfig, quick: bool) -> str:
+    text = json.dumps({"config": cfg.model_dump(mode="json"), "quick": quick}, sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def stderr_progress(phase: str, i: int, n: int) -> None:
+    """A one-line progress counter on stderr (a terminal redraws it in place)."""
+    end = "\n" if i == n else ""
+    print(f"\r{phase}: {i}/{n} work units", end=end, file=sys.stderr, flush=True)

@@ -1,0 +1,69 @@
+"""The campaign's SQLite store: one row per finished work unit, written as it finishes.
+
+A unit's episodes land in one transaction, so a campaign killed at any point (even with
+SIGKILL) loses only the unit in flight, and on restart the units already stored are skipped:
+no episode is lost and none is counted twice.
+"""
+
+from __future__ import annotations
+
+import json
+import sqlite3
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+SCHEMA = """
+CREATE TABLE IF NOT EXISTS units (
+    key TEXT PRIMARY KEY,
+    spec TEXT NOT NULL,
+    columns TEXT NOT NULL
+);
+CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+"""
+
+
+class ResultStore:
+    """Finished work units keyed by their spec."""
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._db = sqlite3.connect(self.path)
+        self._db.execute("PRAGMA journal_mode=WAL")
+        self._db.execute("PRAGMA synchronous=FULL")
+        self._db.executescript(SCHEMA)
+
+    def close(self) -> None:
+        self._db.close()
+
+    def check_config(self, fingerprint: str) -> bool:
+        """Record the config's fingerprint; False if the store holds another config's units."""
+        row = self._db.execute("SELECT value FROM meta WHERE key='config'").fetchone()
+        if row is None:
+            with self._db:
+                self._db.execute("INSERT INTO meta VALUES ('config', ?)", (fingerprint,))
+            return True
+        return row[0] == fingerprint
+
+    def done_keys(self) -> set[str]:
+        return {k for (k,) in self._db.execute("SELECT key FROM units")}
+
+    def put(self, key: str, spec: dict[str, Any], columns: dict[str, np.ndarray]) -> None:
+        data = json.dumps({k: np.asarray(v).tolist() for k, v in columns.items()})
+        with self._db:
+            self._db.execute(
+                "INSERT OR IGNORE INTO units VALUES (?, ?, ?)",
+                (key, json.dumps(spec, sort_keys=True), data),
+            )
+
+    def get(self, key: str) -> dict[str, np.ndarray]:
+        row = self._db.execute("SELECT columns FROM units WHERE key=?", (key,)).fetchone()
+        if row is None:
+            raise KeyError(key)
+        return {k: np.asarray(v, dtype=object if k in _TEXT else None)
+                for k, v in json.loads(row[0]).items()}
+
+
+_TEXT = {"layout", "outcome"}

@@ -1,0 +1,56 @@
+"""The paper's Tables 1 and 2 in text, ours beside the paper's."""
+
+from __future__ import annotations
+
+from pathlib import PurePath
+from typing import Any
+
+from assure.data import paper_tables
+
+PAPER_NAMES = {"heuristic": "heuristic", "ppo": "ppo", "ppo-lstm-8": "ppo-lstm-8",
+               "ppo-lstm-16": "ppo-lstm-16"}
+
+
+def paper_name(navigator: str) -> str | None:
+    """The paper's algorithm a navigator stands for (a policy folder by its name)."""
+    return PAPER_NAMES.get(PurePath(navigator).name)
+
+
+def paper_rows(runs: list[dict[str, Any]]) -> dict[tuple[str, str, str], dict[str, dict]]:
+    """(navigator, shield, fault) -> {"32/128": run, ...} for runs on paper configurations."""
+    table: dict[tuple[str, str, str], dict[str, dict]] = {}
+    for run in runs:
+        if run["suite"].startswith("paper-"):
+            key = (run["navigator"], run["shield"], run["fault"])
+            table.setdefault(key, {})[f"{run['size']}/{run['n_obstacles']}"] = run
+    return table
+
+
+def format_tables(runs: list[dict[str, Any]]) -> str:
+    """Table 1 (mean final reward) and Table 2 (successes), the paper's rows beside ours."""
+    paper = paper_tables()
+    rows = paper_rows(runs)
+    if not rows:
+        return "(no runs on the paper's configurations)"
+    columns = [c for c in paper["configurations"] if any(c in r for r in rows.values())]
+    out = []
+    for title, key, fmt in (("Table 1: mean final reward", "mean_reward", "{:.2f}"),
+                            ("Table 2: successes", "successes", "{:d}")):
+        out.append(_table(title, key, fmt, columns, rows, paper))
+    return "\n\n".join(out)
+
+
+def _table(title: str, key: str, fmt: str, columns: list[str], rows: dict, paper: dict) -> str:
+    n = {r["episodes"] for runs in rows.values() for r in runs.values()}
+    head = f"{title} (episodes per configuration: {', '.join(map(str, sorted(n)))})"
+    lines = [head, f"{'navigator':<34}" + "".join(f"{c:>9}" for c in columns)]
+    for (nav, shield, fault), runs in rows.items():
+        label = nav + ("" if shield == "off" else f" [{shield}]") + (
+            "" if fault == "none" else f" {{{fault}}}")
+        cells = [fmt.format(runs[c][key]) if c in runs else "-" for c in columns]
+        lines.append(f"{label:<34}" + "".join(f"{v:>9}" for v in cells))
+        name = paper_name(nav)
+        if name and shield == "off" and fault == "none":
+            ref = [fmt.format(paper[key][name][paper["configurations"].index(c)]) for c in columns]
+            lines.append(f"{'  paper (of 2000): ' + name:<34}" + "".join(f"{v:>9}" for v in ref))
+    return "\n".join(lines)

@@ -1,0 +1,86 @@
+"""Work units: the campaign's grain of evaluation, resume and parallel execution.
+
+A unit is a contiguous range of episodes of one run (navigator x suite x shield x fault).
+Its key hashes everything that fixes its result, and its random seed derives from that key,
+so a unit gives the same episodes whenever, wherever and in whatever order it runs.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+
+from assure.evaluation.build import build_disturbance, build_navigator
+from assure.evaluation.runner import evaluate_layouts, run_batch
+from assure.world.sampling import sample_layouts
+from assure.world.suite import load_suite
+
+
+@dataclass(frozen=True)
+class Unit:
+    """Episodes ``start..stop`` of one run."""
+
+    navigator: str
+    shield: str
+    fault: str
+    """``none`` or a fault spec such as ``wind=0.1``."""
+    suite: str
+    """Run's suite name: ``paper-<size>-<k>``, a suite's name, or ``fault-<size>-<k>``."""
+    source: tuple[tuple[str, Any], ...]
+    """Where layouts come from: random (size, k, seed, n) or a file (path, sha256)."""
+    start: int
+    stop: int
+    deterministic: bool
+    max_steps: int
+
+    @property
+    def run_key(self) -> tuple[str, str, str, str, bool]:
+        return (self.navigator, self.suite, self.shield, self.fault, self.deterministic)
+
+    def spec(self) -> dict[str, Any]:
+        out = asdict(self)
+        out["source"] = dict(self.source)
+        return out
+
+    @property
+    def key(self) -> str:
+        text = json.dumps(self.spec(), sort_keys=True)
+        return hashlib.sha256(text.encode()).hexdigest()
+
+    @property
+    def seed(self) -> int:
+        return int(self.key[:8], 16)
+
+
+def random_source(size: int, k: int, seed: int, n: int) -> tuple[tuple[str, Any], ...]:
+    return (("kind", "random"), ("size", size), ("k", k), ("seed", seed), ("n", n))
+
+
+def file_source(path: str, sha256: str) -> tuple[tuple[str, Any], ...]:
+    return (("kind", "file"), ("path", path), ("sha256", sha256))
+
+
+def split(
+    template: dict[str, Any], n: int, chunk: int
+) -> list[Unit]:
+    """Units covering episodes 0..n of one run, ``chunk`` episodes each."""
+    return [Unit(start=i, stop=min(i + chunk, n), **template) for i in range(0, n, chunk)]
+
+
+def execute(unit: Unit) -> dict[str, np.ndarray]:
+    """Evaluate one unit; a pure function of the unit (safe in any process)."""
+    navigator = build_navigator(unit.navigator, unit.shield)
+    disturbance, _ = build_disturbance(unit.fault)
+    kw = {"deterministic": unit.deterministic, "max_steps": unit.max_steps,
+          "disturbance": disturbance}
+    src = dict(unit.source)
+    if src["kind"] == "random":
+        layouts = sample_layouts((src["size"], src["size"]), src["k"], unit.stop, src["seed"])
+        batch = layouts.subset(slice(unit.start, unit.stop))
+        return run_batch(navigator, batch, seed=unit.seed, **kw)
+    layouts = load_suite(src["path"])[unit.start : unit.stop]
+    return evaluate_layouts(navigator, layouts, seed=unit.seed, **kw).columns

@@ -1,0 +1,83 @@
+"""``assure evaluate``: one navigator over a suite or n random episodes of one configuration."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+from assure.errors import InputError
+from assure.evaluation.build import SHIELD_MODES, build_disturbance, build_navigator
+from assure.evaluation.metrics import summarize
+from assure.evaluation.runner import evaluate_config, evaluate_layouts
+from assure.fileio import atomic_write_text
+from assure.world.suite import load_suite
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("evaluate", help="evaluate a navigator (baseline name or policy folder)")
+    p.add_argument("--navigator", required=True, help="heuristic, random, planner or a policy dir")
+    where = p.add_mutually_exclusive_group(required=True)
+    where.add_argument("--size", type=int, help="square grid side (with --obstacles)")
+    where.add_argument("--suite", help="a layout suite file (JSON or JSON Lines)")
+    p.add_argument("--obstacles", type=int, help="obstacles per random layout")
+    p.add_argument("--episodes", type=int, default=2000, help="random episodes (default 2000)")
+    p.add_argument("--seed", type=int, default=0, help="seed of layouts and sampled moves")
+    p.add_argument("--max-steps", type=int, default=1000, help="step limit per episode")
+    p.add_argument("--deterministic", action="store_true", help="most probable move, no sampling")
+    p.add_argument("--shield", choices=SHIELD_MODES, default="off", help="runtime shield mode")
+    p.add_argument("--fault", default=None, help="fault models, e.g. sensor-miss=0.05,wind=0.1")
+    p.add_argument("--records", default=None, help="write per-episode records (JSON Lines) here")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=run)
+
+
+def _check_args(args: argparse.Namespace) -> None:
+    if args.size is not None:
+        if args.obstacles is None:
+            raise InputError("--obstacles: required with --size (e.g. --size 32 --obstacles 64)")
+        if args.size < 2:
+            raise InputError(f"--size {args.size}: must be at least 2")
+    elif args.obstacles is not None:
+        raise InputError("--obstacles: goes with --size, not with --suite")
+    if args.episodes < 1:
+        raise InputError(f"--episodes {args.episodes}: must be at least 1")
+    if args.max_steps < 1:
+        raise InputError(f"--max-steps {args.max_steps}: must be at least 1")
+
+
+def run(args: argparse.Namespace) -> int:
+    _check_args(args)
+    navigator = build_navigator(args.navigator, args.shield)
+    disturbance, faults = build_disturbance(args.fault)
+    kw = {"deterministic": args.deterministic, "max_steps": args.max_steps,
+          "disturbance": disturbance}
+    if args.suite:
+        layouts = load_suite(args.suite)
+        result = evaluate_layouts(navigator, layouts, seed=args.seed, **kw)
+    else:
+        result = evaluate_config(
+            navigator, args.size, args.obstacles, args.episodes, args.seed, **kw
+        )
+    summary = summarize(result)
+    summary.update(navigator=args.navigator, shield=args.shield, faults=faults, seed=args.seed,
+                   max_steps=args.max_steps, suite=args.suite, size=args.size,
+                   n_obstacles=args.obstacles)
+    if args.records:
+        lines = "".join(json.dumps(r) + "\n" for r in result.records())
+        atomic_write_text(Path(args.records), lines)
+    print(json.dumps(summary, sort_keys=True) if args.json else _text(summary))
+    return 0
+
+
+def _text(s: dict[str, Any]) -> str:
+    mode = "deterministic" if s["deterministic"] else "sampled"
+    where = s["suite"] or f"{s['size']}x{s['size']} with {s['n_obstacles']} obstacles"
+    return "\n".join([
+        f"{s['navigator']} ({mode}, shield {s['shield']}) on {where}: {s['episodes']} episodes",
+        f"  successes {s['successes']}  collisions {s['collisions']}  timeouts {s['timeouts']}"
+        f"  halted {s['halted']}  (solvable {s['solvable']})",
+        f"  mean reward {s['mean_reward']:.3f}  mean length {s['mean_length']:.1f}"
+        f"  median {s['median_length']:.0f}  SPL {s['spl']:.3f}",
+    ])

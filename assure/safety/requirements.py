@@ -1,0 +1,206 @@
+"""Safety requirements as data: statement, rationale, FFA rows, verification, acceptance criteria.
+
+Criteria are machine-checkable over the campaign results contract (docs/evidence.md):
+``proportion`` bounds a rate (collisions per episode, successes per solvable episode) with
+exact Clopper-Pearson bounds; ``value`` compares one figure of a results section (coverage
+percent, distinctness verdict) with a threshold.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+from pydantic import Field
+
+from assure.errors import InputError
+from assure.fileio import sha256_file
+from assure.safety.ffa import ID_PATTERN
+from assure.safety.marked_yaml import load_marked
+from assure.safety.schema import UNION_TAGS, Strict, fail, validate
+
+Verification = Literal["test", "analysis", "simulation campaign", "target testing", "inspection"]
+EXPR_PATTERN = r"^\s*[a-z_][a-z0-9_]*(\s*[+-]\s*[a-z_][a-z0-9_]*)*\s*$"
+
+
+class Selection(Strict):
+    """Which campaign runs a criterion looks at; each field a list of shell-style globs."""
+
+    source: Literal["runs", "faults", "all"] = "runs"
+    """``runs`` (fault-free runs), ``faults`` (fault-model runs) or both."""
+    navigator: list[str] = ["*"]
+    """Navigator names, e.g. ``["policies/*"]``."""
+    suite: list[str] = ["*"]
+    """Suite names, e.g. ``["paper-*"]``."""
+    shield: list[str] = ["*"]
+    """Shield modes: ``off``, ``mask``, ``mask+rta``."""
+    fault: list[str] = ["*"]
+    """Fault settings, e.g. ``["none"]`` or ``["*sensor-miss*"]``."""
+    deterministic: bool | None = None
+    """Only deterministic (true) or sampled (false) runs; null for both."""
+
+
+class Proportion(Strict):
+    """A rate events / trials over the selected runs, checked with exact binomial bounds."""
+
+    kind: Literal["proportion"]
+    """Discriminator."""
+    id: str = Field(pattern=r"^[A-Z][A-Z0-9.-]*$")
+    """Criterion id, e.g. ``REQ-001.1``."""
+    description: str = ""
+    """What the criterion shows, for the report."""
+    select: Selection = Selection()
+    """The runs it looks at."""
+    events: str = Field(pattern=EXPR_PATTERN)
+    """Run keys added/subtracted to count events, e.g. ``collisions``."""
+    trials: str = Field(pattern=EXPR_PATTERN)
+    """Run keys for the number of trials, e.g. ``episodes`` or ``episodes - solvable``."""
+    event_label: str = "events"
+    """Plural noun for the sentence, e.g. "collisions"."""
+    trial_label: str = "episodes"
+    """Plural noun for the sentence, e.g. "solvable episodes"."""
+    subject: str = "event probability"
+    """What the rate estimates, e.g. "collision probability"."""
+    group_by: list[str] = ["navigator", "shield"]
+    """Run keys that split the evidence: one item per group, each must hold."""
+    min_runs: int = Field(1, ge=1)
+    """Fewest runs per group (e.g. 8: every paper configuration)."""
+    min_trials_per_run: int = Field(0, ge=0)
+    """Fewest trials in each run (e.g. 2000 episodes per configuration)."""
+    min_trials: int = Field(1, ge=1)
+    """Fewest trials per group in total."""
+    max_events: int | None = Field(None, ge=0)
+    """Most events allowed (0: none at all)."""
+    max_rate: float | None = Field(None, ge=0, le=1)
+    """Largest observed rate allowed."""
+    min_rate: float | None = Field(None, ge=0, le=1)
+    """Smallest observed rate allowed."""
+    max_upper: float | None = Field(None, gt=0, le=1)
+    """The one-sided upper confidence bound must be at or below this."""
+    min_lower: float | None = Field(None, ge=0, lt=1)
+    """The one-sided lower confidence bound must be at or above this."""
+    confidence: float = Field(0.95, gt=0.5, lt=1)
+    """Confidence level of the bounds."""
+
+
+class Value(Strict):
+    """One figure of a results section compared with a threshold."""
+
+    kind: Literal["value"]
+    """Discriminator."""
+    id: str = Field(pattern=r"^[A-Z][A-Z0-9.-]*$")
+    """Criterion id, e.g. ``REQ-006.1``."""
+    description: str = ""
+    """What the criterion shows, for the report."""
+    path: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z0-9_]+)*$")
+    """Dotted path into the results, e.g. ``coverage.percent``."""
+    measure: Literal["value", "count"] = "value"
+    """``value``: the figure itself; ``count``: the length of a list or mapping there."""
+    op: Literal[">=", "<=", "==", "!=", ">", "<"]
+    """Comparison: measured OP threshold must hold."""
+    value: float | bool | str | None = None
+    """The threshold (or give ``value_from``)."""
+    value_from: str | None = None
+    """A key of the file's ``thresholds`` block to take the threshold from."""
+    subject: str = ""
+    """What is measured, for the sentence, e.g. "edge-case coverage (%)"."""
+
+
+Criterion = Annotated[Proportion | Value, Field(discriminator="kind")]
+UNION_TAGS.update({"proportion", "value"})
+
+
+class Requirement(Strict):
+    """One safety requirement."""
+
+    id: str = Field(pattern=ID_PATTERN)
+    """Requirement id, e.g. ``REQ-001``."""
+    statement: str
+    """The requirement, as a "shall" sentence."""
+    rationale: str
+    """Why: the hazard and FFA reasoning behind it."""
+    source: str = "derived"
+    """Where it comes from: ``paper`` (Sect. 6.2) or ``derived`` (from the FFA)."""
+    ffa_rows: list[str] = Field(min_length=1)
+    """FFA row ids it answers."""
+    derived_from: list[str] = []
+    """Parent requirement ids (the requirement hierarchy; must not loop)."""
+    allocated_to: Literal["recommender", "platform", "operator"] = "recommender"
+    """Who must meet it."""
+    verification: list[Verification] = Field(min_length=1)
+    """How it is verified."""
+    required: bool
+    """True: the release gate fails unless it holds."""
+    criteria: list[Criterion] = []
+    """Machine-checkable acceptance criteria (none: verified outside assure)."""
+
+
+class RequirementSet(Strict):
+    """The whole requirements file."""
+
+    version: int = 1
+    """File format version."""
+    thresholds: dict[str, Any] = {}
+    """Values the campaign passes to its checks (coverage threshold, distinctness limits)."""
+    requirements: list[Requirement] = Field(min_length=1)
+    """The requirements."""
+    source: str | None = None
+    """The file it was loaded from (set by :func:`load_requirements`)."""
+    sha256: str | None = None
+    """The file's sha256 (set by :func:`load_requirements`)."""
+
+    def get(self, req_id: str) -> Requirement | None:
+        """The requirement with this id, or None."""
+        return next((r for r in self.requirements if r.id == req_id), None)
+
+
+def load_requirements(path: str | Path) -> RequirementSet:
+    """Load and validate a requirements file; any problem raises InputError with file:line."""
+    if not Path(path).is_file():
+        raise InputError(f"{path}: no such file; give the path of a requirements YAML file")
+    data = load_marked(path)
+    reqs = validate(RequirementSet, data, path)
+    _check_ids(reqs, data, path)
+    reqs = _resolve_thresholds(reqs, data, path)
+    return reqs.model_copy(update={"source": str(path), "sha256": sha256_file(path)})
+
+
+def _check_ids(reqs: RequirementSet, data: Any, path: str | Path) -> None:
+    seen: set[str] = set()
+    for ri, req in enumerate(reqs.requirements):
+        for loc, item_id in [(("requirements", ri, "id"), req.id)] + [
+            (("requirements", ri, "criteria", ci, "id"), c.id) for ci, c in enumerate(req.criteria)
+        ]:
+            if item_id in seen:
+                raise fail(path, data, loc, f"id '{item_id}' is used twice",
+                           "give each requirement and criterion its own id")
+            seen.add(item_id)
+
+
+def _resolve_thresholds(reqs: RequirementSet, data: Any, path: str | Path) -> RequirementSet:
+    """Copy ``value_from`` thresholds into ``value`` so checks need only the criterion."""
+    out = []
+    for ri, req in enumerate(reqs.requirements):
+        crit = [_resolve(c, reqs.thresholds, data, ("requirements", ri, "criteria", ci), path)
+                for ci, c in enumerate(req.criteria)]
+        out.append(req.model_copy(update={"criteria": crit}))
+    return reqs.model_copy(update={"requirements": out})
+
+
+def _resolve(c: Any, thresholds: dict[str, Any], data: Any, at: tuple, path: str | Path) -> Any:
+    if not isinstance(c, Value):
+        return c
+    if (c.value is None) == (c.value_from is None):
+        raise fail(path, data, (*at, "value"), f"criterion '{c.id}' needs exactly one of "
+                   "value and value_from", "give one of them")
+    if c.value_from is None:
+        return c
+    if c.value_from not in thresholds:
+        raise fail(path, data, (*at, "value_from"), f"no threshold '{c.value_from}'",
+                   f"add it under thresholds (have: {', '.join(sorted(thresholds)) or 'none'})")
+    return c.model_copy(update={"value": thresholds[c.value_from]})
+
+
+def default_requirements_path() -> Path:
+    """The shipped requirements (assure/data/requirements.yaml)."""
+    return Path(__file__).resolve().parent.parent / "data" / "requirements.yaml"

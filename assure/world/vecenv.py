@@ -1,0 +1,220 @@
+"""An SB3-style VecEnv over one GridBatch: num_envs episodes stepped together, no per-env objects.
+
+Every layout, from the first reset to each auto-reset, is drawn in order from one
+:class:`LayoutStream` per lesson, and the count is kept in :attr:`GridVecEnv.lessons`, so
+the exact training set can be regenerated later (the training-set contract: lesson i's
+layouts are the first ``n_layouts`` of ``LayoutStream(SamplerSpec(size, n_obstacles, seed))``).
+
+The class implements stable-baselines3's ``VecEnv`` interface without importing SB3 (which
+would pull torch into ``assure.world``); ``assure.training`` registers it as a virtual
+subclass of ``stable_baselines3.common.vec_env.VecEnv``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from assure.errors import InputError
+from assure.world.actions import DEFAULT_MAX_STEPS, OUTCOME_NAMES, SUCCESS
+from assure.world.env import ACTION_SPACE, OBSERVATION_SPACE
+from assure.world.gridbatch import GridBatch
+from assure.world.sampling import LayoutStream, SamplerSpec
+
+
+@dataclass
+class LessonDraws:
+    """What one lesson drew from its layout stream (one entry of training_set.json)."""
+
+    lesson: int
+    """Index of the lesson, from 0."""
+    size: tuple[int, int]
+    """Grid width and height."""
+    n_obstacles: int
+    """Obstacles per layout."""
+    seed: int
+    """Seed of the lesson's LayoutStream."""
+    n_layouts: int = 0
+    """Layouts taken from the stream so far (the first n of the stream)."""
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "lesson": self.lesson,
+            "size": list(self.size),
+            "n_obstacles": self.n_obstacles,
+            "seed": self.seed,
+            "n_layouts": self.n_layouts,
+        }
+
+
+@dataclass(frozen=True)
+class Finished:
+    """Episodes that ended during some steps, as parallel arrays."""
+
+    at_step: np.ndarray
+    """Total env steps (over all sub-envs) when each episode ended."""
+    reward: np.ndarray
+    """Final (undiscounted) return of each episode."""
+    length: np.ndarray
+    """Moves made in each episode."""
+    outcome: np.ndarray
+    """Outcome code of each episode (assure.world.actions)."""
+
+
+class GridVecEnv:
+    """num_envs Grid-World episodes with auto-reset from a LayoutStream (SB3 VecEnv API)."""
+
+    metadata = {"render_modes": []}
+    render_mode = None
+
+    def __init__(
+        self,
+        num_envs: int,
+        size: Sequence[int],
+        n_obstacles: int,
+        seed: int,
+        max_steps: int = DEFAULT_MAX_STEPS,
+    ) -> None:
+        if num_envs < 1:
+            raise InputError(f"num_envs {num_envs}: must be at least 1")
+        self.num_envs = num_envs
+        self.observation_space = OBSERVATION_SPACE
+        self.action_space = ACTION_SPACE
+        self.lessons: list[LessonDraws] = []
+        self.total_steps = 0
+        self.reset_infos: list[dict[str, Any]] = [{} for _ in range(num_envs)]
+        self._t0 = time.time()
+        self._actions = np.zeros(num_envs, dtype=np.int64)
+        self._finished: list[tuple[np.ndarray, ...]] = []
+        self.set_lesson(size, n_obstacles, seed, max_steps)
+
+    # -- lessons and draws -------------------------------------------------------------
+
+    def set_lesson(
+        self, size: Sequence[int], n_obstacles: int, seed: int, max_steps: int = DEFAULT_MAX_STEPS
+    ) -> np.ndarray:
+        """Switch every sub-env to a new configuration's stream; returns the fresh obs."""
+        size = (int(size[0]), int(size[1]))
+        self._stream = LayoutStream(SamplerSpec(size, int(n_obstacles), int(seed)))
+        self.lessons.append(LessonDraws(len(self.lessons), size, int(n_obstacles), int(seed)))
+        self._world = GridBatch(self._draw(self.num_envs), max_steps=max_steps)
+        self._fresh = True
+        return self._world.observe()
+
+    def _draw(self, n: int):
+        batch = self._stream.take(n)
+        self.lessons[-1].n_layouts = self._stream.n_drawn
+        return batch
+
+    def training_set(self) -> list[dict[str, Any]]:
+        """The lessons as training_set.json lists them."""
+        return [draws.to_dict() for draws in self.lessons]
+
+    @property
+    def world(self) -> GridBatch:
+        return self._world
+
+    # -- SB3 VecEnv API ------------------------------------------------------------------
+
+    def reset(self) -> np.ndarray:
+        """New layouts for every sub-env (no draw when nothing was stepped since the last)."""
+        if not self._fresh:
+            self._world.load(np.arange(self.num_envs), self._draw(self.num_envs))
+            self._fresh = True
+        return self._world.observe()
+
+    def step_async(self, actions: np.ndarray) -> None:
+        self._actions = np.asarray(actions, dtype=np.int64).reshape(self.num_envs)
+
+    def step_wait(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
+        world = self._world
+        rewards, terminated, truncated = world.step(self._actions)
+        self._fresh = False
+        self.total_steps += self.num_envs
+        done = terminated | truncated
+        obs = world.observe()
+        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
+        ended = np.flatnonzero(done)
+        if ended.size:
+            self._record(ended, obs, truncated & ~terminated, infos)
+            world.load(ended, self._draw(ended.size))
+            obs[ended] = world.observe()[ended]
+        return obs, rewards.astype(np.float32), done, infos
+
+    def _record(
+        self, ended: np.ndarray, obs: np.ndarray, timed_out: np.ndarray, infos: list[dict]
+    ) -> None:
+        world = self._world
+        t = round(time.time() - self._t0, 6)
+        returns, steps, outcome = world.returns[ended], world.steps[ended], world.outcome[ended]
+        self._finished.append(
+            (np.full(ended.size, self.total_steps), returns.copy(), steps.copy(), outcome.copy())
+        )
+        for j, i in enumerate(ended):
+            infos[i] = {
+                "terminal_observation": obs[i].copy(),
+                "TimeLimit.truncated": bool(timed_out[i]),
+                "episode": {"r": float(returns[j]), "l": int(steps[j]), "t": t},
+                "is_success": bool(outcome[j] == SUCCESS),
+                "outcome": OUTCOME_NAMES[outcome[j]],
+            }
+
+    def drain_finished(self) -> Finished:
+        """Episodes that ended since the last drain (for the training log)."""
+        parts = self._finished or [tuple(np.zeros(0) for _ in range(4))]
+        self._finished = []
+        cols = [np.concatenate(c) for c in zip(*parts, strict=True)]
+        return Finished(
+            cols[0].astype(np.int64), cols[1], cols[2].astype(np.int64), cols[3].astype(np.int8)
+        )
+
+    def step(self, actions: np.ndarray):
+        self.step_async(actions)
+        return self.step_wait()
+
+    def close(self) -> None:
+        return None
+
+    def seed(self, seed: int | None = None) -> list[None]:
+        # Layouts come from the lesson's stream seed, not from here: seeding the stream
+        # again would break the record of what was drawn.
+        return [None] * self.num_envs
+
+    def set_options(self, options: list[dict] | dict | None = None) -> None:
+        return None
+
+    def get_attr(self, attr_name: str, indices: Any = None) -> list[Any]:
+        return [getattr(self, attr_name)] * len(self._indices(indices))
+
+    def set_attr(self, attr_name: str, value: Any, indices: Any = None) -> None:
+        setattr(self, attr_name, value)
+
+    def env_method(self, method_name: str, *args: Any, indices: Any = None, **kwargs: Any):
+        return [getattr(self, method_name)(*args, **kwargs)] * len(self._indices(indices))
+
+    def env_is_wrapped(self, wrapper_class: type, indices: Any = None) -> list[bool]:
+        return [False] * len(self._indices(indices))
+
+    def get_images(self) -> list[None]:
+        return [None] * self.num_envs
+
+    def render(self, mode: str | None = None) -> None:
+        return None
+
+    def getattr_depth_check(self, name: str, already_found: bool) -> str | None:
+        return None
+
+    @property
+    def unwrapped(self) -> GridVecEnv:
+        return self
+
+    def _indices(self, indices: Any) -> Sequence[int]:
+        if indices is None:
+            return range(self.num_envs)
+        if isinstance(indices, int):
+            return [indices]
+        return list(indices)
