@@ -93,11 +93,10 @@ def test_layouts(cfg: CampaignConfig, suites: list[PreparedSuite], quick: bool) 
     from assure.world.sampling import sample_layouts
 
     configs, episodes = paper_configs(cfg, quick)
-    layouts = [
-        lay
-        for size, k in configs
-        for lay in sample_layouts((size, size), k, episodes, paper_seed(cfg.seed, size, k)).layouts()
-    ]
+    layouts = []
+    for size, k in configs:
+        batch = sample_layouts((size, size), k, episodes, paper_seed(cfg.seed, size, k))
+        layouts += batch.layouts()
     return layouts + [lay for s in suites for lay in load_suite(s.path)]
 
 

@@ -39,6 +39,9 @@ class View:
     """Goal cell (B, 2) int."""
     size: tuple[int, int]
     """Grid width and height."""
+    active: np.ndarray | None = None
+    """Episodes still running (B,) bool, None = all: lets wrappers such as the shield keep
+    per-episode logs that stop when the episode does."""
 
     @property
     def blocked(self) -> np.ndarray:
@@ -105,7 +108,7 @@ class GridBatch:
         return observe(self.padded, self.pos, self.goal)
 
     def view(self) -> View:
-        return View(self.observe(), self.pos.copy(), self.goal.copy(), self.size)
+        return View(self.observe(), self.pos.copy(), self.goal.copy(), self.size, ~self.done)
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Apply one action per episode; returns (rewards, terminated, truncated).

@@ -1,0 +1,189 @@
+"""The scenario family interface: a parametric, seeded generator of layouts.
+
+A family builds a :class:`Draft` in its own canonical orientation (usually: start to the
+west, goal to the east); :meth:`Family.generate` then applies a random rotation or
+reflection, checks solvability against what the family promises, and tags the layout
+with the family's name and every parameter, so a suite can say what each layout holds.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+import numpy as np
+
+from assure.errors import InputError
+from assure.world.geometry import is_solvable
+from assure.world.layout import Layout
+
+Cell = tuple[int, int]
+Size = tuple[int, int]
+
+
+class ParamError(InputError):
+    """A family parameter that is unknown, of the wrong type, or cannot be met."""
+
+    def __init__(self, key: str, text: str) -> None:
+        self.key = key
+        """The parameter's name."""
+        self.text = text
+        """What is wrong and the fix."""
+        super().__init__(f"params.{key}: {text}")
+
+
+@dataclass(frozen=True)
+class Draft:
+    """A family's layout before symmetry and validation."""
+
+    size: Size
+    """Grid width and height."""
+    obstacles: frozenset[Cell]
+    """Blocked cells (may include off-grid cells, which are dropped)."""
+    start: Cell
+    """Start cell."""
+    goal: Cell
+    """Goal cell."""
+
+
+def need(ok: bool, key: str, text: str) -> None:
+    """Raise ParamError(key, text) unless ``ok`` (a check, never stripped by ``-O``)."""
+    if not ok:
+        raise ParamError(key, text)
+
+
+class Family(ABC):
+    """A parametric, seeded generator of layouts of one kind of situation."""
+
+    name: ClassVar[str]
+    """The family's name, first tag of its layouts."""
+    solvable: ClassVar[bool] = True
+    """What every layout of the family promises: the goal reachable (or not)."""
+    defaults: ClassVar[dict[str, Any]] = {}
+    """Every parameter with its default; the default's type is the parameter's type."""
+    choices: ClassVar[dict[str, tuple[str, ...]]] = {}
+    """Allowed values of the string parameters."""
+    symmetric: ClassVar[bool] = True
+    """Apply a random rotation/reflection to the canonical draft."""
+    max_tries: ClassVar[int] = 50
+    """Drafts tried before giving up on the family's promise."""
+    retry_key: ClassVar[str] = ""
+    """The parameter to blame when no try keeps the promise."""
+
+    def resolve(self, params: Mapping[str, Any] | None) -> dict[str, Any]:
+        """Defaults merged with ``params``, each value type-checked."""
+        params = dict(params or {})
+        unknown = sorted(set(params) - set(self.defaults))
+        if unknown:
+            known = ", ".join(self.defaults) or "none"
+            raise ParamError(unknown[0], f"unknown parameter of {self.name} (known: {known})")
+        out = dict(self.defaults)
+        for key, value in params.items():
+            out[key] = _typed(key, value, self.defaults[key], self.choices.get(key))
+        return out
+
+    def check(self, size: Size, p: dict[str, Any]) -> None:
+        """Refuse parameters that cannot fit ``size`` (ParamError naming the key)."""
+
+    @abstractmethod
+    def build(self, size: Size, p: dict[str, Any], rng: np.random.Generator) -> Draft | None:
+        """One draft in the canonical orientation (None: this try failed, try again)."""
+
+    def generate(
+        self, size: Size, params: Mapping[str, Any] | None, seed: int, ident: str | None = None
+    ) -> Layout:
+        """A validated, tagged layout; the same (size, params, seed) gives the same layout."""
+        size = (int(size[0]), int(size[1]))
+        p = self.resolve(params)
+        if min(size) < 3:
+            raise ParamError("size", f"{size[0]}x{size[1]}: families need at least 3x3")
+        self.check(size, p)
+        rng = np.random.default_rng(seed)
+        for _ in range(self.max_tries):
+            draft = self.build(size, p, rng)
+            if draft is None:
+                continue
+            if self.symmetric:
+                draft = random_symmetry(draft, rng)
+            if draft_solvable(draft) == self.solvable:
+                return self._layout(draft, p, seed, ident)
+        promise = "solvable" if self.solvable else "unsolvable"
+        key = self.retry_key or next(iter(self.defaults), "size")
+        raise ParamError(
+            key,
+            f"no {promise} {self.name} layout in {self.max_tries} tries on a "
+            f"{size[0]}x{size[1]} grid with {key}={p.get(key)}; relax {key} or enlarge the grid",
+        )
+
+    def tags(self, p: dict[str, Any]) -> tuple[str, ...]:
+        """The family's name, then ``key=value`` for every parameter."""
+        return (self.name, *(f"{k}={_text(v)}" for k, v in p.items()))
+
+    def _layout(self, draft: Draft, p: dict[str, Any], seed: int, ident: str | None) -> Layout:
+        w, h = draft.size
+        cells = sorted(
+            c for c in draft.obstacles
+            if 0 <= c[0] < w and 0 <= c[1] < h and c not in (draft.start, draft.goal)
+        )
+        return Layout.create(
+            [w, h], cells, draft.start, draft.goal, id=ident, tags=list(self.tags(p)), seed=seed
+        )
+
+
+def _text(value: Any) -> str:
+    if isinstance(value, bool):
+        return str(value).lower()
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def _typed(key: str, value: Any, default: Any, choices: tuple[str, ...] | None) -> Any:
+    """``value`` checked against the type of ``default`` (ints accepted for floats)."""
+    if isinstance(default, bool):
+        need(isinstance(value, bool), key, f"must be true or false, got {value!r}")
+        return value
+    if isinstance(default, int):
+        ok = isinstance(value, int | np.integer) and not isinstance(value, bool)
+        need(ok, key, f"must be an integer, got {value!r}")
+        return int(value)
+    if isinstance(default, float):
+        ok = isinstance(value, int | float) and not isinstance(value, bool)
+        need(ok and np.isfinite(value), key, f"must be a number, got {value!r}")
+        return float(value)
+    if choices is not None:
+        need(value in choices, key, f"must be one of {', '.join(choices)}, got {value!r}")
+    return value
+
+
+def draft_solvable(draft: Draft) -> bool:
+    """Can the draft's start reach its goal (off-grid obstacles ignored)."""
+    w, h = draft.size
+    grid = np.zeros((1, w, h), dtype=bool)
+    for x, y in draft.obstacles:
+        if 0 <= x < w and 0 <= y < h:
+            grid[0, x, y] = True
+    grid[0, draft.start[0], draft.start[1]] = False
+    grid[0, draft.goal[0], draft.goal[1]] = False
+    return bool(is_solvable(grid, np.array([draft.start]), np.array([draft.goal]))[0])
+
+
+def transform_cell(cell: Cell, size: Size, code: int) -> Cell:
+    """One of the 8 symmetries of the square (bit 0 flips x, bit 1 flips y, bit 2 swaps)."""
+    x, y = cell
+    w, h = size
+    if code & 1:
+        x = w - 1 - x
+    if code & 2:
+        y = h - 1 - y
+    if code & 4:
+        x, y = y, x
+    return x, y
+
+
+def random_symmetry(draft: Draft, rng: np.random.Generator) -> Draft:
+    """The draft under a random symmetry (swaps only on square grids, so size is kept)."""
+    w, h = draft.size
+    code = int(rng.integers(8 if w == h else 4))
+    t = lambda c: transform_cell(c, draft.size, code)  # noqa: E731
+    return Draft(draft.size, frozenset(map(t, draft.obstacles)), t(draft.start), t(draft.goal))

@@ -1,0 +1,128 @@
+"""Policy artifacts: safetensors weights + a manifest with the sha256 of every file.
+
+A folder ``policies/<name>/`` holds ``policy.safetensors``, ``training_log.json``,
+``training_log.csv``, ``training_set.json`` and ``manifest.json`` (written last, so a
+folder without one is incomplete). The loader never unpickles: it rebuilds the network
+from the manifest's description, checks every file's hash, refuses files the manifest
+does not list, and reads the weights with safetensors.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import torch as th
+from safetensors import SafetensorError
+from safetensors.torch import load_file, save
+
+from assure.errors import InputError, IntegrityError
+from assure.fileio import atomic_write_bytes, atomic_write_json, sha256_file
+from assure.training.policy import ALGORITHMS, PolicyNavigator, build_policy
+
+FORMAT = "assure-policy/1"
+"""Manifest format id; a loader refuses any other."""
+MANIFEST = "manifest.json"
+WEIGHTS = "policy.safetensors"
+_REQUIRED = ("format", "algorithm", "network", "files")
+
+
+def save_weights(folder: Path, policy: th.nn.Module) -> None:
+    """The policy's parameters as safetensors (contiguous CPU copies)."""
+    tensors = {k: v.detach().cpu().contiguous() for k, v in policy.state_dict().items()}
+    atomic_write_bytes(folder / WEIGHTS, save(tensors))
+
+
+def write_manifest(folder: Path, manifest: dict[str, Any]) -> dict[str, Any]:
+    """Add the sha256 of every other file in ``folder`` and write manifest.json last."""
+    files = sorted(p.name for p in folder.iterdir() if p.is_file() and _counts(p.name))
+    manifest = {**manifest, "format": FORMAT}
+    manifest["files"] = {name: sha256_file(folder / name) for name in files}
+    atomic_write_json(folder / MANIFEST, manifest)
+    return manifest
+
+
+def _counts(name: str) -> bool:
+    """Files the manifest covers: all but itself and hidden ones (editor/OS droppings)."""
+    return name != MANIFEST and not name.startswith(".")
+
+
+def read_manifest(folder: Path) -> dict[str, Any]:
+    """The manifest, checked for shape; InputError naming the field if not."""
+    path = folder / MANIFEST
+    try:
+        manifest = json.loads(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read ({exc.strerror}); not a policy folder") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise IntegrityError(f"{path}: not valid JSON ({exc}); re-export the policy") from None
+    if not isinstance(manifest, dict):
+        raise IntegrityError(f"{path}: must be a JSON object")
+    for key in _REQUIRED:
+        if key not in manifest:
+            raise IntegrityError(f"{path}: missing field {key!r}; re-export the policy")
+    if manifest["format"] != FORMAT:
+        raise IntegrityError(f"{path}: format {manifest['format']!r} unknown; expected {FORMAT}")
+    if manifest["algorithm"] not in ALGORITHMS:
+        raise IntegrityError(
+            f"{path}: algorithm {manifest['algorithm']!r} unknown; one of {', '.join(ALGORITHMS)}"
+        )
+    if not isinstance(manifest["files"], dict) or WEIGHTS not in manifest["files"]:
+        raise IntegrityError(f"{path}: files must list {WEIGHTS} with its sha256")
+    return manifest
+
+
+def verify_files(folder: Path, manifest: dict[str, Any]) -> None:
+    """Every listed file present with its recorded sha256; no unlisted file beside them."""
+    listed = manifest["files"]
+    for name, digest in listed.items():
+        path = folder / name
+        if Path(name).name != name or not path.is_file():
+            raise IntegrityError(f"{path}: listed in {MANIFEST} but missing; restore it")
+        if sha256_file(path) != digest:
+            raise IntegrityError(
+                f"{path}: sha256 does not match {MANIFEST} (tampered or truncated); "
+                "restore the file or re-export the policy"
+            )
+    for path in sorted(folder.iterdir()):
+        if path.is_file() and _counts(path.name) and path.name not in listed:
+            raise IntegrityError(f"{path}: not listed in {MANIFEST}; remove it or re-export")
+
+
+def read_weights(path: Path) -> dict[str, th.Tensor]:
+    """Tensors from a safetensors file; refuse anything else (a pickle, say) unread."""
+    with open(path, "rb") as handle:
+        head = handle.read(9)
+    # safetensors: 8-byte little-endian header length, then a JSON header.
+    if len(head) < 9 or head[8:9] != b"{":
+        raise IntegrityError(f"{path}: not a safetensors file; refusing to load it")
+    try:
+        return load_file(str(path), device="cpu")
+    except (SafetensorError, OSError, ValueError) as exc:
+        raise IntegrityError(f"{path}: unreadable safetensors ({exc}); re-export") from None
+
+
+def load_policy(folder: str | Path) -> tuple[th.nn.Module, dict[str, Any]]:
+    """The verified policy network and its manifest."""
+    folder = Path(folder)
+    manifest = read_manifest(folder)
+    verify_files(folder, manifest)
+    try:
+        policy = build_policy(manifest["algorithm"], manifest["network"])
+    except (KeyError, TypeError, ValueError) as exc:
+        raise IntegrityError(f"{folder / MANIFEST}: network: bad description ({exc})") from None
+    tensors = read_weights(folder / WEIGHTS)
+    try:
+        policy.load_state_dict(tensors, strict=True)
+    except RuntimeError as exc:
+        first = str(exc).splitlines()[0]
+        raise IntegrityError(f"{folder / WEIGHTS}: does not fit the manifest's network ({first})") from None
+    policy.set_training_mode(False)
+    return policy, manifest
+
+
+def load_navigator(path: str | Path) -> PolicyNavigator:
+    """A Navigator running the policy in ``path`` (checked; see :func:`load_policy`)."""
+    policy, _ = load_policy(path)
+    return PolicyNavigator(policy, name=str(path).rstrip("/"))

@@ -1,0 +1,198 @@
+"""The training loop: PPO or PPO-LSTM on the GridBatch VecEnv through the curriculum's lessons.
+
+Reads top to bottom: build the VecEnv and the model, then for each lesson switch the
+VecEnv's layout stream and let SB3 learn until the curriculum rule ends the lesson.
+Weights carry over from lesson to lesson.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import torch as th
+from stable_baselines3 import PPO
+from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.vec_env import VecEnv
+
+from assure.errors import InputError
+from assure.training.bptt import WindowedRecurrentPPO
+from assure.training.config import Curriculum, Lesson
+from assure.training.curriculum import END, EXTEND, decide
+from assure.training.log import TrainingLog
+from assure.training.policy import policy_kwargs
+from assure.world.vecenv import GridVecEnv
+
+VecEnv.register(GridVecEnv)  # SB3 checks isinstance(env, VecEnv); see assure.world.vecenv
+
+
+@dataclass(frozen=True)
+class TrainOptions:
+    """One training run."""
+
+    algo: str
+    """ppo (MLP) or ppo-lstm (LSTM + MLP, truncated BPTT)."""
+    curriculum: Curriculum
+    """Lessons, rule, hyper-parameters, network."""
+    memory: int | None = None
+    """BPTT window L for ppo-lstm (the paper's LSTM length 8 or 16)."""
+    seed: int = 0
+    """Seed of the model and (through lesson_seed) of every lesson's layout stream."""
+
+
+@dataclass
+class TrainResult:
+    """What a run produced (the artifact writer turns it into files)."""
+
+    model: BaseAlgorithm
+    log: TrainingLog
+    env: GridVecEnv
+    wall_time_s: float
+    lessons: list[dict[str, Any]]
+
+
+Progress = Callable[[dict[str, Any]], None]
+
+
+def lesson_seed(seed: int, lesson: int) -> int:
+    """Seed of a lesson's layout stream: far from small test seeds, fixed by (seed, lesson)."""
+    return int(np.random.SeedSequence([seed, lesson, 0x7A1]).generate_state(1)[0])
+
+
+def build_model(options: TrainOptions, env: GridVecEnv) -> BaseAlgorithm:
+    hp, net = options.curriculum.hyperparameters, options.curriculum.network
+    common = dict(
+        learning_rate=hp.learning_rate,
+        n_steps=hp.n_steps,
+        batch_size=hp.batch_size,
+        n_epochs=hp.n_epochs,
+        gamma=hp.gamma,
+        gae_lambda=hp.gae_lambda,
+        clip_range=hp.clip_range,
+        ent_coef=hp.ent_coef,
+        seed=options.seed,
+        device="cpu",
+        verbose=0,
+        policy_kwargs=policy_kwargs(options.algo, network_dict(options)),
+    )
+    if options.algo == "ppo":
+        return PPO("MlpPolicy", env, **common)
+    if options.algo == "ppo-lstm":
+        if not options.memory or options.memory < 1:
+            raise InputError(f"--memory {options.memory}: ppo-lstm needs a window of 1 or more")
+        return WindowedRecurrentPPO("MlpLstmPolicy", env, memory=options.memory, **common)
+    raise InputError(f"--algo {options.algo!r}: must be ppo or ppo-lstm")
+
+
+def network_dict(options: TrainOptions) -> dict[str, Any]:
+    net = options.curriculum.network
+    out: dict[str, Any] = {"net_arch": list(net.net_arch), "activation": net.activation}
+    if options.algo == "ppo-lstm":
+        out["lstm_hidden_size"] = net.lstm_hidden_size
+    return out
+
+
+class LessonCallback(BaseCallback):
+    """Feeds the training log after each rollout and stops the lesson when the rule says."""
+
+    def __init__(self, run: _LessonRun) -> None:
+        super().__init__()
+        self.run = run
+
+    def _on_step(self) -> bool:
+        return not self.run.ended
+
+    def _on_rollout_end(self) -> None:
+        self.run.after_rollout()
+
+
+class _LessonRun:
+    """State of one lesson while SB3 learns: steps, rule target, log rows, progress."""
+
+    def __init__(
+        self, index: int, lesson: Lesson, env: GridVecEnv, log: TrainingLog,
+        curriculum: Curriculum, progress: Progress | None, t0: float,
+    ) -> None:
+        self.index, self.lesson, self.env, self.log = index, lesson, env, log
+        self.rule = curriculum.rule
+        self.start = env.total_steps
+        self.target = lesson.steps
+        self.ended, self.reason, self.extensions = False, "", 0
+        self.progress, self.t0 = progress, t0
+
+    def after_rollout(self) -> None:
+        new_rows = self.log.add(self.env.drain_finished(), self.env.total_steps)
+        rows = self.log.lesson_rows(self.index)
+        done = self.env.total_steps - self.start
+        if new_rows or done >= self.target:
+            means = [r["mean_reward"] for r in rows]
+            succ = [r["success_rate"] for r in rows]
+            verdict = decide(means, succ, done, self.target, self.lesson.steps, self.rule)
+            self.target = verdict.target
+            self.extensions += verdict.action == EXTEND
+            if verdict.action == END:
+                self.ended, self.reason = True, verdict.reason
+        if self.progress:
+            self.progress(self._status(rows, done))
+
+    def _status(self, rows: list[dict[str, Any]], done: int) -> dict[str, Any]:
+        return {
+            "lesson": self.index,
+            "lesson_steps": done,
+            "target": self.target,
+            "steps": self.env.total_steps,
+            "mean_reward": rows[-1]["mean_reward"] if rows else float("nan"),
+            "success_rate": rows[-1]["success_rate"] if rows else float("nan"),
+            "steps_per_s": self.env.total_steps / max(time.time() - self.t0, 1e-9),
+        }
+
+    def summary(self, wall: float) -> dict[str, Any]:
+        return {
+            "lesson": self.index,
+            "size": list(self.lesson.size),
+            "n_obstacles": self.lesson.n_obstacles,
+            "budget": self.lesson.steps,
+            "steps": self.env.total_steps - self.start,
+            "extensions": self.extensions,
+            "ended": self.reason,
+            "max_steps": self.lesson.max_steps,
+            "start_step": self.start,
+            "wall_time_s": round(wall, 1),
+        }
+
+
+def _switch_lesson(model: BaseAlgorithm, env: GridVecEnv, lesson: Lesson, seed: int) -> None:
+    model._last_obs = env.set_lesson(lesson.size, lesson.n_obstacles, seed, lesson.max_steps)
+    # Every sub-env starts a new episode: the policy zeroes its LSTM state on these.
+    model._last_episode_starts = np.ones(env.num_envs, dtype=bool)
+
+
+def train(options: TrainOptions, progress: Progress | None = None) -> TrainResult:
+    """Run the whole curriculum; returns the trained model, its log and its draws."""
+    th.set_num_threads(1)
+    cur = options.curriculum
+    first = cur.lessons[0]
+    env = GridVecEnv(
+        cur.hyperparameters.n_envs, first.size, first.n_obstacles,
+        lesson_seed(options.seed, 0), first.max_steps,
+    )
+    model = build_model(options, env)
+    log = TrainingLog(cur.rule.window_steps)
+    t0, summaries = time.time(), []
+    for i, lesson in enumerate(cur.lessons):
+        if i > 0:
+            _switch_lesson(model, env, lesson, lesson_seed(options.seed, i))
+        run = _LessonRun(i, lesson, env, log, cur, progress, t0)
+        log.start_lesson(i, env.total_steps)
+        t_lesson = time.time()
+        cap = int(round(lesson.steps * cur.rule.cap)) + cur.hyperparameters.n_envs * 2
+        model.learn(cap, callback=LessonCallback(run), reset_num_timesteps=i == 0)
+        run.reason = run.reason or "cap"
+        summary = run.summary(time.time() - t_lesson)
+        log.end_lesson(summary)
+        summaries.append(summary)
+    return TrainResult(model, log, env, time.time() - t0, summaries)

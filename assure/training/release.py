@@ -1,0 +1,92 @@
+"""Turn a finished training run into a policy folder: weights, logs, training set, manifest."""
+
+from __future__ import annotations
+
+import platform
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+from assure.evaluation.metrics import summarize
+from assure.evaluation.runner import evaluate_config
+from assure.fileio import atomic_write_json, atomic_write_text
+from assure.navigators.base import Navigator
+from assure.training.artifact import save_weights, write_manifest
+from assure.training.loop import TrainOptions, TrainResult, network_dict
+from assure.training.policy import PolicyNavigator
+from assure.world.sampling import CHUNK
+
+RELEASE_CONFIGS = ((32, 32), (32, 64), (32, 128), (32, 256), (64, 64), (64, 128), (64, 256),
+                   (64, 512))
+"""The paper's eight (size, obstacles) configurations."""
+RELEASE_SEED = 20_200_000
+"""Seed of the release evaluation's layouts (far from the training streams' seeds)."""
+_PACKAGES = ("assure", "numpy", "torch", "stable-baselines3", "sb3-contrib", "gymnasium",
+             "safetensors")
+
+
+def versions() -> dict[str, str]:
+    out = {"python": platform.python_version()}
+    for name in _PACKAGES:
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            out[name] = "unknown"
+    return out
+
+
+def release_evaluation(navigator: Navigator, episodes: int) -> list[dict[str, Any]]:
+    """Sampled-move summaries on the paper's eight configurations (a quick release check)."""
+    rows = []
+    for size, k in RELEASE_CONFIGS:
+        result = evaluate_config(navigator, size, k, episodes, RELEASE_SEED)
+        rows.append({"size": size, "n_obstacles": k, "deterministic": False,
+                     **summarize(result.columns)})
+    return rows
+
+
+def write_artifact(
+    folder: str | Path,
+    result: TrainResult,
+    options: TrainOptions,
+    command: str,
+    eval_episodes: int = 200,
+) -> dict[str, Any]:
+    """Write the policy folder; manifest.json last. Returns the manifest."""
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    policy = result.model.policy
+    save_weights(folder, policy)
+    atomic_write_json(folder / "training_log.json", result.log.to_json())
+    atomic_write_text(folder / "training_log.csv", result.log.to_csv())
+    training_set = {
+        "sampler": "assure.world.sampling.LayoutStream",
+        "chunk": CHUNK,
+        "lessons": result.env.training_set(),
+    }
+    atomic_write_json(folder / "training_set.json", training_set)
+    policy.set_training_mode(False)
+    evaluation = (
+        release_evaluation(PolicyNavigator(policy, str(folder)), eval_episodes)
+        if eval_episodes > 0 else []
+    )
+    hp = options.curriculum.hyperparameters
+    manifest = {
+        "name": folder.name,
+        "algorithm": options.algo,
+        "memory": options.memory,
+        "network": network_dict(options),
+        "observation": {"shape": [6], "meaning": "blocked N,E,S,W then dx,dy to the goal"},
+        "actions": ["N", "E", "S", "W"],
+        "hyperparameters": dict(vars(hp)),
+        "curriculum_file": options.curriculum.source,
+        "rule": dict(vars(options.curriculum.rule)),
+        "curriculum": result.lessons,
+        "total_steps": int(result.env.total_steps),
+        "seeds": {"run": options.seed, "lessons": [d["seed"] for d in training_set["lessons"]]},
+        "versions": versions(),
+        "training_wall_time_s": round(result.wall_time_s, 1),
+        "command": command,
+        "evaluation": {"seed": RELEASE_SEED, "episodes": eval_episodes, "rows": evaluation},
+    }
+    return write_manifest(folder, manifest)

@@ -1,0 +1,53 @@
+from collections import deque
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from assure.world.geometry import UNREACHABLE, distance_fields, is_solvable, shortest_lengths
+from assure.world.sampling import sample_layouts
+
+
+def _bfs(blocked, goal):
+    w, h = blocked.shape
+    dist = np.full((w, h), UNREACHABLE)
+    dist[goal] = 0
+    queue = deque([goal])
+    while queue:
+        x, y = queue.popleft()
+        for dx, dy in ((0, 1), (1, 0), (0, -1), (-1, 0)):
+            nx, ny = x + dx, y + dy
+            if 0 <= nx < w and 0 <= ny < h and not blocked[nx, ny] and dist[nx, ny] < 0:
+                dist[nx, ny] = dist[x, y] + 1
+                queue.append((nx, ny))
+    return dist
+
+
+def test_wall_with_gap_forces_detour():
+    blocked = np.zeros((1, 5, 5), dtype=bool)
+    blocked[0, 2, :4] = True  # wall at x=2, gap at the top
+    start, goal = np.array([[0, 0]]), np.array([[4, 0]])
+    assert shortest_lengths(blocked, start, goal)[0] == 4 + 2 * 4
+
+
+def test_sealed_goal_is_unsolvable():
+    blocked = np.zeros((1, 5, 5), dtype=bool)
+    blocked[0, 3, 4] = blocked[0, 4, 3] = True  # both neighbours of the corner goal
+    assert not is_solvable(blocked, np.array([[0, 0]]), np.array([[4, 4]]))[0]
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 10_000), k=st.integers(0, 40), until=st.booleans())
+def test_matches_a_plain_bfs(seed, k, until):
+    batch = sample_layouts((9, 7), k, 6, seed)
+    fields = distance_fields(batch.blocked, batch.goal, batch.start if until else None)
+    for i in range(len(batch)):
+        ref = _bfs(batch.blocked[i], tuple(batch.goal[i]))
+        if until:
+            # Exact up to the start's distance, which is all a descent from there needs.
+            d = ref[tuple(batch.start[i])]
+            limit = ref.max() if d < 0 else d
+            near = (ref >= 0) & (ref <= limit)
+            assert (fields[i][near] == ref[near]).all()
+        else:
+            assert (fields[i] == ref).all()
