@@ -30,7 +30,7 @@ def _run_row(
     parts = [store.get(u.key) for u in units]
     columns = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
     first = units[0]
-    result = EvalResult(_display_name(first.navigator, root), first.deterministic, columns)
+    result = EvalResult(first.navigator, first.deterministic, columns)
     src = dict(first.source)
     row: dict[str, Any] = {
         "navigator": result.navigator,
@@ -47,16 +47,6 @@ def _run_row(
     if suite_tags:
         row["tags_outcomes"] = _tags_outcomes(columns, suite_tags)
     return row
-
-
-def _display_name(navigator: str, root: Path) -> str:
-    path = Path(navigator)
-    if path.is_absolute():
-        try:
-            return path.relative_to(root).as_posix()
-        except ValueError:
-            return navigator
-    return navigator
 
 
 def _tags_outcomes(

@@ -50,7 +50,6 @@ def analyses(
         "distinctness": _distinctness(cfg, root, suites, quick, notes),
         "falsification": _falsification(cfg, root, store, quick, notes),
         "training": training_logs(cfg, root),
-        "faults": [],
     }
 
 

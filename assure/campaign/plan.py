@@ -11,6 +11,9 @@ from assure.errors import InputError
 from assure.fileio import sha256_file
 from assure.navigators.registry import BASELINES
 
+FAULT_PREFIX = "fault-"
+"""Suite names of the fault study's runs (reported under results["faults"])."""
+
 
 @dataclass(frozen=True)
 class PreparedSuite:
@@ -53,8 +56,13 @@ def available_navigators(
     return chosen, notes
 
 
-def navigator_path(name: str, root: Path) -> str:
-    return name if name in BASELINES else str(root / name)
+def navigator_fields(name: str, root: Path) -> dict[str, str]:
+    """The unit fields that say which navigator it runs and where it is loaded from."""
+    if name in BASELINES:
+        return {"navigator": name, "navigator_path": name, "navigator_sha256": ""}
+    folder = root / name
+    return {"navigator": name, "navigator_path": str(folder),
+            "navigator_sha256": sha256_file(folder / "manifest.json")}
 
 
 def plan_units(
@@ -66,7 +74,7 @@ def plan_units(
     units: list[Unit] = []
     for name, shields in navigators:
         for shield in shields:
-            base = {"navigator": navigator_path(name, root), "shield": shield, "fault": "none",
+            base = {**navigator_fields(name, root), "shield": shield, "fault": "none",
                     "deterministic": cfg.deterministic, "max_steps": cfg.max_steps}
             for size, k in configs:
                 src = random_source(size, k, paper_seed(cfg.seed, size, k), episodes)
@@ -94,9 +102,8 @@ def _fault_units(
     for name in (n for n in study.navigators if n in present):
         for shield in study.shields:
             for fault in ["none", *study.settings]:
-                template = {"navigator": navigator_path(name, root), "shield": shield,
-                            "fault": fault,
-                            "suite": f"fault-{study.size}-{study.obstacles}", "source": src,
+                template = {**navigator_fields(name, root), "shield": shield, "fault": fault,
+                            "suite": f"{FAULT_PREFIX}{study.size}-{study.obstacles}", "source": src,
                             "deterministic": cfg.deterministic, "max_steps": cfg.max_steps}
                 units += split(template, episodes, cfg.chunk)
     return units

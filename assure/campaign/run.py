@@ -14,7 +14,7 @@ from assure.campaign import phases
 from assure.campaign.aggregate import collect_runs
 from assure.campaign.backends import get_backend
 from assure.campaign.config import CampaignConfig, load_campaign
-from assure.campaign.plan import plan_units
+from assure.campaign.plan import FAULT_PREFIX, plan_units
 from assure.campaign.store import ResultStore
 from assure.errors import InputError
 from assure.fileio import atomic_write_json
@@ -76,10 +76,12 @@ def _run(
     for i, (unit, columns) in enumerate(run_units(pending, workers or cfg.workers), start=1):
         store.put(unit.key, unit.spec(), columns)
         report("evaluate", i, len(pending))
+    rows = collect_runs(units, store, root, tags)
     results = {
         "campaign": cfg.name,
         "quick": quick,
-        "runs": collect_runs(units, store, root, tags),
+        "runs": [r for r in rows if not r["suite"].startswith(FAULT_PREFIX)],
+        "faults": [r for r in rows if r["suite"].startswith(FAULT_PREFIX)],
         "notes": notes,
     }
     results.update(phases.analyses(cfg, root, out_dir, suites, store, quick, notes))

@@ -25,6 +25,11 @@ class Unit:
     """Episodes ``start..stop`` of one run."""
 
     navigator: str
+    """As the config names it (a baseline or a policy folder relative to the root)."""
+    navigator_path: str
+    """Where to load it from (not part of the key: results do not depend on it)."""
+    navigator_sha256: str
+    """sha256 of the policy's manifest.json ('' for baselines): a retrained policy is new."""
     shield: str
     fault: str
     """``none`` or a fault spec such as ``wind=0.1``."""
@@ -48,7 +53,11 @@ class Unit:
 
     @property
     def key(self) -> str:
-        text = json.dumps(self.spec(), sort_keys=True)
+        """Hash of what fixes the result: where files lie is left out, their content is not."""
+        spec = self.spec()
+        del spec["navigator_path"]
+        spec["source"].pop("path", None)
+        text = json.dumps(spec, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()
 
     @property
@@ -73,7 +82,7 @@ def split(
 
 def execute(unit: Unit) -> dict[str, np.ndarray]:
     """Evaluate one unit; a pure function of the unit (safe in any process)."""
-    navigator = build_navigator(unit.navigator, unit.shield)
+    navigator = build_navigator(unit.navigator_path, unit.shield)
     disturbance, _ = build_disturbance(unit.fault)
     kw = {"deterministic": unit.deterministic, "max_steps": unit.max_steps,
           "disturbance": disturbance}

@@ -1,0 +1,85 @@
+"""``assure train``: run the incremental curriculum and write a policy folder."""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+from typing import Any
+
+from assure.errors import InputError
+from assure.training.config import DEFAULT_CURRICULUM, load_curriculum
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("train", help="train PPO or PPO-LSTM with the incremental curriculum")
+    p.add_argument("--algo", choices=("ppo", "ppo-lstm"), required=True, help="algorithm")
+    p.add_argument("--memory", type=int, default=None,
+                   help="ppo-lstm: BPTT window, the paper's LSTM length (default 8)")
+    p.add_argument("--curriculum", default=str(DEFAULT_CURRICULUM), help="curriculum YAML")
+    p.add_argument("--out", required=True, help="policy folder to write (e.g. policies/ppo)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the model and layout streams")
+    p.add_argument("--budget-scale", type=float, default=1.0,
+                   help="multiply every lesson budget (below 1 for quick runs)")
+    p.add_argument("--eval-episodes", type=int, default=200,
+                   help="episodes per configuration of the release evaluation (0: none)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(run=run)
+
+
+def _options(args: argparse.Namespace) -> Any:
+    from assure.training.loop import TrainOptions
+
+    if args.algo == "ppo" and args.memory is not None:
+        raise InputError("--memory: only for --algo ppo-lstm")
+    memory = (args.memory or 8) if args.algo == "ppo-lstm" else None
+    if memory is not None and memory < 1:
+        raise InputError(f"--memory {memory}: must be at least 1")
+    if args.eval_episodes < 0:
+        raise InputError(f"--eval-episodes {args.eval_episodes}: must be zero or more")
+    curriculum = load_curriculum(args.curriculum).scaled(args.budget_scale)
+    return TrainOptions(args.algo, curriculum, memory=memory, seed=args.seed)
+
+
+class _Bar:
+    """A tqdm bar over total env steps, its postfix the lesson and windowed reward."""
+
+    def __init__(self, total: int, enabled: bool) -> None:
+        from tqdm import tqdm
+
+        self.bar = tqdm(total=total, unit="step", disable=not enabled, dynamic_ncols=True)
+
+    def __call__(self, status: dict[str, Any]) -> None:
+        self.bar.n = min(status["steps"], self.bar.total)
+        self.bar.set_postfix_str(
+            f"lesson {status['lesson']} {status['lesson_steps']}/{status['target']} "
+            f"reward {status['mean_reward']:.3f} success {status['success_rate']:.2f} "
+            f"{status['steps_per_s']:.0f} steps/s"
+        )
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+def run(args: argparse.Namespace) -> int:
+    options = _options(args)
+    from assure.training.loop import train
+    from assure.training.release import write_artifact
+
+    total = sum(lesson.steps for lesson in options.curriculum.lessons)
+    bar = _Bar(total, enabled=not args.no_progress)
+    try:
+        result = train(options, progress=bar)
+    finally:
+        bar.close()
+    command = "assure " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+    manifest = write_artifact(args.out, result, options, command, args.eval_episodes)
+    print(f"wrote {args.out}: {manifest['total_steps']} steps in "
+          f"{manifest['training_wall_time_s']:.0f} s")
+    for lesson in manifest["curriculum"]:
+        print(f"  lesson {lesson['lesson']} {lesson['size'][0]}x{lesson['size'][1]}/"
+              f"{lesson['n_obstacles']}: {lesson['steps']} steps, ended: {lesson['ended']}")
+    for row in manifest["evaluation"]["rows"]:
+        print(f"  eval {row['size']}/{row['n_obstacles']}: {row['successes']}/{row['episodes']} "
+              f"success, {row['collisions']} collisions")
+    return 0
