@@ -24,3 +24,9 @@ class LayoutError(InputError):
 
 class IntegrityError(InputError):
     """A file whose content does not match its recorded hash, or is not what it claims."""
+
+
+class CheckFailed(AssureError):
+    """A check ran and said no (the gate refused a release). Exit code 1."""
+
+    exit_code = 1

@@ -11,7 +11,10 @@ import assure
 from assure.campaign.config import CampaignConfig
 from assure.campaign.plan import PreparedSuite, prepared_from_file
 from assure.campaign.store import ResultStore
-from assure.fileio import atomic_write_json, sha256_file
+from assure.fileio import sha256_file
+from assure.gate.junit import write_junit
+from assure.safety import check_requirements, load_ffa, load_requirements, write_evidence
+from assure.safety.evidence import EvidenceSet
 from assure.world.layout import Layout
 from assure.world.suite import load_suite, save_suite
 
@@ -180,10 +183,15 @@ def code_version() -> str:
 
 
 def safety_case(
-    cfg: CampaignConfig, root: Path, out_dir: Path, results: dict[str, Any], notes: list[str]
-) -> dict[str, Any] | None:
+    cfg: CampaignConfig, root: Path, out_dir: Path, results: dict[str, Any]
+) -> EvidenceSet:
     """Check every requirement, then write evidence.json, junit.xml and report.html."""
-    return None
+    from assure.report import render_report
 
-
-_ = atomic_write_json
+    ffa = load_ffa(root / cfg.ffa)
+    requirements = load_requirements(root / cfg.requirements)
+    evidence = check_requirements(requirements, results)
+    write_evidence(out_dir / "evidence.json", evidence)
+    write_junit(out_dir / "junit.xml", evidence)
+    render_report(results, evidence, ffa, requirements, out_dir / "report.html")
+    return evidence

@@ -17,6 +17,7 @@ from assure.campaign.config import CampaignConfig, load_campaign
 from assure.campaign.plan import FAULT_PREFIX, plan_units
 from assure.campaign.store import ResultStore
 from assure.errors import InputError
+from assure.safety.evidence import EvidenceSet
 from assure.fileio import atomic_write_json
 
 Progress = Callable[[str, int, int], None]
@@ -30,8 +31,8 @@ class CampaignOutcome:
     """Folder holding report.html, evidence.json, junit.xml, results.json, campaign.sqlite."""
     results: dict[str, Any]
     """The results contract (results.json)."""
-    evidence: dict[str, Any] | None
-    """evidence.json's content, None if the safety case could not be checked."""
+    evidence: EvidenceSet
+    """Every requirement's verdict (evidence.json)."""
     notes: list[str] = field(default_factory=list)
     """What was skipped and why."""
     n_units_run: int = 0
@@ -88,7 +89,7 @@ def _run(
     results["inputs"] = phases.input_hashes(cfg, config_path, root, suites)
     results["code_version"] = phases.code_version()
     atomic_write_json(out_dir / "results.json", results)
-    evidence = phases.safety_case(cfg, root, out_dir, results, notes)
+    evidence = phases.safety_case(cfg, root, out_dir, results)
     return CampaignOutcome(out_dir, results, evidence, notes, len(pending))
 
 

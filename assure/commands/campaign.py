@@ -28,8 +28,12 @@ def run(args: argparse.Namespace) -> int:
     print(format_tables(outcome.results["runs"]))
     for note in outcome.notes:
         print(f"note: {note}")
-    print(f"\nwrote {outcome.out_dir} ({outcome.n_units_run} work units evaluated now)")
-    if outcome.evidence is None:
-        print("verdict: no safety case checked")
-        return 0
+    print()
+    for req in outcome.evidence.requirements:
+        flag = "required" if req.required else "informational"
+        print(f"{req.verdict:<12} {req.id} ({flag})")
+    out = outcome.out_dir
+    print(f"\nwrote {out / 'report.html'}, {out / 'evidence.json'}, {out / 'junit.xml'} "
+          f"({outcome.n_units_run} work units evaluated now, the rest resumed)")
+    print(f"verdict: {outcome.evidence.verdict} (gate it with: assure gate --evidence {out})")
     return 0

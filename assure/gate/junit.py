@@ -1,0 +1,42 @@
+"""JUnit XML: one test case per requirement, so CI dashboards show the safety case.
+
+A requirement that fails is a ``<failure>``; one without evidence an ``<error>`` (the test
+could not be run): CI tools keep the two apart.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+from assure.fileio import atomic_write_bytes
+from assure.safety.evidence import EvidenceSet
+
+
+def junit_xml(evidence: EvidenceSet, suite_name: str = "assure.safety-case") -> bytes:
+    reqs = evidence.requirements
+    failures = sum(r.verdict == "fails" for r in reqs)
+    errors = sum(r.verdict == "no-evidence" for r in reqs)
+    suite = ET.Element("testsuite", name=suite_name, tests=str(len(reqs)),
+                       failures=str(failures), errors=str(errors), skipped="0",
+                       timestamp=evidence.created)
+    for req in reqs:
+        case = ET.SubElement(suite, "testcase", classname="requirements", name=req.id)
+        bad = [i.sentence for i in req.items if i.verdict == req.verdict]
+        text = "\n".join(bad) or req.statement
+        required = "required" if req.required else "informational"
+        if req.verdict == "fails":
+            ET.SubElement(case, "failure", message=f"{req.id} fails ({required})").text = text
+        elif req.verdict == "no-evidence":
+            message = f"{req.id} has no evidence ({required})"
+            ET.SubElement(case, "error", message=message).text = text
+        else:
+            ET.SubElement(case, "system-out").text = "\n".join(i.sentence for i in req.items)
+    root = ET.Element("testsuites")
+    root.append(suite)
+    ET.indent(root)
+    return ET.tostring(root, encoding="utf-8", xml_declaration=True)
+
+
+def write_junit(path: str | Path, evidence: EvidenceSet) -> Path:
+    return atomic_write_bytes(path, junit_xml(evidence))
