@@ -72,7 +72,8 @@ BACKENDS: dict[str, Callable[[Sequence[Unit], int], Iterator[Result]]] = {
 
 def get_backend(name: str) -> Callable[[Sequence[Unit], int], Iterator[Result]]:
     if name not in BACKENDS:
-        raise InputError(f"--backend {name!r}: choose one of {', '.join(BACKENDS)}")
+        raise InputError(f"backend {name!r}: choose one of {', '.join(BACKENDS)} "
+                         "(--backend or the campaign's 'backend' key)")
     return BACKENDS[name]
 
 

@@ -95,7 +95,8 @@ class CampaignConfig(_Strict):
     chunk: int = Field(500, ge=1)
     """Episodes per work unit: the grain of resume and of parallel work."""
     workers: int = Field(1, ge=1)
-    backend: Literal["local", "ray"] = "local"
+    backend: str = "local"
+    """Where work units run: local (a process pool) or ray."""
     navigators: list[NavigatorEntry] = Field(min_length=1)
     paper: PaperConfigs | None = None
     suites: list[SuiteEntry] = []
@@ -105,8 +106,10 @@ class CampaignConfig(_Strict):
     """Training-set specs (training_set.json) to check the test suites against."""
     coverage_suite: str | None = None
     """Scenario-suite YAML whose declared bins the edge-case suite must cover."""
-    ffa: str = "assure/data/ffa.yaml"
-    requirements: str = "assure/data/requirements.yaml"
+    ffa: str | None = None
+    """FFA tables (YAML); None: the shipped assure/data/ffa.yaml."""
+    requirements: str | None = None
+    """Requirements (YAML); None: the shipped assure/data/requirements.yaml."""
     output: str = "reports/latest"
     quick: Quick = Quick()
 

@@ -9,11 +9,19 @@ from typing import Any
 
 import assure
 from assure.campaign.config import CampaignConfig
-from assure.campaign.plan import PreparedSuite, prepared_from_file
+from assure.campaign.plan import PreparedSuite, navigator_fields, prepared_from_file
 from assure.campaign.store import ResultStore
 from assure.fileio import sha256_file
 from assure.gate.junit import write_junit
-from assure.safety import check_requirements, load_ffa, load_requirements, write_evidence
+from assure.navigators.registry import BASELINES
+from assure.safety import (
+    check_requirements,
+    default_ffa_path,
+    default_requirements_path,
+    load_ffa,
+    load_requirements,
+    write_evidence,
+)
 from assure.safety.evidence import EvidenceSet
 from assure.world.layout import Layout
 from assure.world.suite import load_suite, save_suite
@@ -27,12 +35,20 @@ def prepare_suites(
     for entry in cfg.suites:
         layouts = _suite_layouts(entry.generate, entry.file, root)
         if quick:
-            layouts = layouts[: cfg.quick.suite_limit]
+            layouts = spread(layouts, cfg.quick.suite_limit)
         path = out_dir / "suites" / f"{entry.name}.json"
         save_suite(path, layouts)
         prepared.append(prepared_from_file(entry.name, path, len(layouts)))
         tags[entry.name] = {lay.label: lay.tags for lay in layouts}
     return prepared, tags
+
+
+def spread(layouts: list[Layout], limit: int) -> list[Layout]:
+    """At most ``limit`` layouts taken evenly across the suite (so every family stays in)."""
+    if len(layouts) <= limit:
+        return layouts
+    step = len(layouts) / limit
+    return [layouts[int(i * step)] for i in range(limit)]
 
 
 def _suite_layouts(generate: str | None, file: str | None, root: Path) -> list[Layout]:
@@ -78,7 +94,7 @@ def _distinctness(
     from assure.distinct import check_distinct
     from assure.safety import distinct_thresholds, load_requirements
 
-    thresholds = distinct_thresholds(load_requirements(root / cfg.requirements))
+    thresholds = distinct_thresholds(load_requirements(requirements_path(cfg, root)))
     test = test_layouts(cfg, suites, quick)
     reports = {}
     for spec in specs:
@@ -105,10 +121,34 @@ def test_layouts(cfg: CampaignConfig, suites: list[PreparedSuite], quick: bool) 
 def _falsification(
     cfg: CampaignConfig, root: Path, store: ResultStore, quick: bool, notes: list[str]
 ) -> dict[str, Any] | None:
+    """Minimal counterexamples per navigator; stored, so a resumed campaign reuses them."""
     study = cfg.falsification
     if study is None:
         return None
-    return None
+    from assure.evaluation.build import build_navigator
+    from assure.scenarios.falsify import FalsifyOptions, falsify
+
+    budget = cfg.quick.falsify_budget_s if quick else study.budget_s
+    runs = []
+    for name in study.navigators:
+        fields = navigator_fields(name, root) if _exists(name, root) else None
+        if fields is None:
+            notes.append(f"falsification: navigator {name} not found; skipped")
+            continue
+        key = f"falsify:{fields['navigator_sha256'] or name}:{study.shield}:{budget}"
+        found = store.get_meta(key)
+        if found is None:
+            navigator = build_navigator(fields["navigator_path"], study.shield)
+            options = FalsifyOptions(max_steps=cfg.max_steps)
+            result = falsify(navigator, study.size, budget, seed=cfg.seed, options=options)
+            found = {**result.to_dict(), "navigator": name, "shield": study.shield}
+            store.put_meta(key, found)
+        runs.append(found)
+    return {"runs": runs, "counterexamples": [c for r in runs for c in r["counterexamples"]]}
+
+
+def _exists(name: str, root: Path) -> bool:
+    return name in BASELINES or (root / name / "manifest.json").is_file()
 
 
 def training_logs(cfg: CampaignConfig, root: Path) -> list[dict[str, Any]]:
@@ -152,7 +192,7 @@ def input_hashes(
     cfg: CampaignConfig, config_path: Path, root: Path, suites: list[PreparedSuite]
 ) -> dict[str, str]:
     """sha256 of every file the evidence rests on, keyed by path."""
-    files = [config_path.resolve(), root / cfg.ffa, root / cfg.requirements]
+    files = [config_path.resolve(), ffa_path(cfg, root), requirements_path(cfg, root)]
     for entry in cfg.navigators:
         folder = root / entry.name
         if (folder / "manifest.json").is_file():
@@ -188,10 +228,18 @@ def safety_case(
     """Check every requirement, then write evidence.json, junit.xml and report.html."""
     from assure.report import render_report
 
-    ffa = load_ffa(root / cfg.ffa)
-    requirements = load_requirements(root / cfg.requirements)
+    ffa = load_ffa(ffa_path(cfg, root))
+    requirements = load_requirements(requirements_path(cfg, root))
     evidence = check_requirements(requirements, results)
     write_evidence(out_dir / "evidence.json", evidence)
     write_junit(out_dir / "junit.xml", evidence)
-    render_report(results, evidence, ffa, requirements, out_dir / "report.html")
+    render_report(results, evidence, ffa, requirements, out_dir / "report.html", root=root)
     return evidence
+
+
+def ffa_path(cfg: CampaignConfig, root: Path) -> Path:
+    return root / cfg.ffa if cfg.ffa else default_ffa_path()
+
+
+def requirements_path(cfg: CampaignConfig, root: Path) -> Path:
+    return root / cfg.requirements if cfg.requirements else default_requirements_path()

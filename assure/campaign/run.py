@@ -17,8 +17,8 @@ from assure.campaign.config import CampaignConfig, load_campaign
 from assure.campaign.plan import FAULT_PREFIX, plan_units
 from assure.campaign.store import ResultStore
 from assure.errors import InputError
-from assure.safety.evidence import EvidenceSet
 from assure.fileio import atomic_write_json
+from assure.safety.evidence import EvidenceSet
 
 Progress = Callable[[str, int, int], None]
 

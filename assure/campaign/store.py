@@ -47,6 +47,16 @@ class ResultStore:
             return True
         return row[0] == fingerprint
 
+    def get_meta(self, key: str) -> object | None:
+        """A stored phase result (JSON), or None."""
+        row = self._db.execute("SELECT value FROM meta WHERE key=?", (key,)).fetchone()
+        return None if row is None else json.loads(row[0])
+
+    def put_meta(self, key: str, value: object) -> None:
+        with self._db:
+            self._db.execute("INSERT OR REPLACE INTO meta VALUES (?, ?)",
+                             (key, json.dumps(value, sort_keys=True)))
+
     def done_keys(self) -> set[str]:
         return {k for (k,) in self._db.execute("SELECT key FROM units")}
 
