@@ -17,6 +17,11 @@ COMMAND_MODULES = (
     "assure.commands.evaluate",
     "assure.commands.layout",
     "assure.commands.campaign",
+    "assure.commands.gate",
+    "assure.commands.train",
+    "assure.commands.distinct",
+    "assure.commands.scenarios",
+    "assure.commands.safety",
 )
 
 

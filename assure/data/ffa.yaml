@@ -130,7 +130,7 @@ functions:
         hazard: H-STRANDED
         severity: hazardous
         causes: [sensor failure, anomaly below detection threshold]
-        mitigations: [stuck monitor: halt and hand over when no progress is made]
+        mitigations: ["stuck monitor: halt and hand over when no progress is made"]
         requirements: [REQ-004, REQ-013]
       - id: FFA-SA-2
         guideword: provided when not required

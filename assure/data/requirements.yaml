@@ -8,7 +8,12 @@ version: 1
 # Values the campaign passes to its checks (assure.safety.distinct_thresholds, coverage).
 thresholds:
   coverage_percent: 95.0
-  distinct: {}            # DistinctThresholds fields; empty = the checker's defaults
+  distinct:               # assure.distinct.DistinctThresholds fields
+    max_exact_fraction: 0.0        # no test layout equal to a training layout
+    max_symmetric_fraction: 0.0    # ... nor equal under a rotation or reflection
+    max_near_fraction: 0.01        # at most 1% with a near-duplicate training layout
+    near_jaccard: 0.8              # obstacle-set Jaccard at which a pair counts as near
+    near_radius: 1                 # start and goal within one cell for a near pair
 
 requirements:
   - id: REQ-001
@@ -45,7 +50,7 @@ requirements:
       - id: REQ-001.2
         kind: proportion
         description: Shielded runs on every other suite (edge cases, counterexamples) never collide.
-        select: {suite: ["*"], shield: [mask, mask+rta], fault: [none]}
+        select: {exclude_suite: ["paper-*"], shield: [mask, mask+rta], fault: [none]}
         events: collisions
         trials: episodes
         event_label: collisions
@@ -196,7 +201,10 @@ requirements:
       - id: REQ-007.1
         kind: proportion
         description: Shielded runs under the sensor-miss fault model.
-        select: {source: faults, shield: [mask, mask+rta], fault: ["sensor-miss=0.0*", "sensor-miss=0.05"]}
+        select:
+          source: faults
+          shield: [mask, mask+rta]
+          fault: ["sensor-miss=0", "sensor-miss=0.0[0-4]*", "sensor-miss=0.05"]
         events: collisions
         trials: episodes
         event_label: collisions
@@ -220,7 +228,10 @@ requirements:
       - id: REQ-008.1
         kind: proportion
         description: Shielded runs under the wind fault model.
-        select: {source: faults, shield: [mask, mask+rta], fault: ["wind=0.0*", "wind=0.1"]}
+        select:
+          source: faults
+          shield: [mask, mask+rta]
+          fault: ["wind=0", "wind=0.0*", "wind=0.1"]
         events: collisions
         trials: episodes
         event_label: collisions

@@ -18,6 +18,7 @@ from assure.safety import (
     load_requirements,
 )
 from assure.safety.evidence import EvidenceSet
+from assure.safety.trace import stale_evidence
 
 
 @dataclass(frozen=True)
@@ -77,9 +78,7 @@ def run_gate(
 
 def _stale(evidence: EvidenceSet, root: Path) -> list[str]:
     """Stale-evidence defects of the trace graph (inputs changed or gone since the run)."""
-    from assure.safety.trace import _stale as stale_defects
-
     ffa = load_ffa(default_ffa_path())
     graph = build_trace_graph(ffa, load_requirements(default_requirements_path()), evidence,
                               root=root)
-    return stale_defects(graph)
+    return stale_evidence(graph)

@@ -38,6 +38,8 @@ class Selection(Strict):
     """Fault settings, e.g. ``["none"]`` or ``["*sensor-miss*"]``."""
     deterministic: bool | None = None
     """Only deterministic (true) or sampled (false) runs; null for both."""
+    exclude_suite: list[str] = []
+    """Suites left out even when ``suite`` matches them, e.g. ``["paper-*"]``."""
 
 
 class Proportion(Strict):
@@ -92,8 +94,8 @@ class Value(Strict):
     """Criterion id, e.g. ``REQ-006.1``."""
     description: str = ""
     """What the criterion shows, for the report."""
-    path: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z0-9_]+)*$")
-    """Dotted path into the results, e.g. ``coverage.percent``."""
+    path: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*(\.([A-Za-z0-9_-]+|\*))*$")
+    """Dotted path into the results, e.g. ``coverage.percent``; ``*`` matches every key."""
     measure: Literal["value", "count"] = "value"
     """``value``: the figure itself; ``count``: the length of a list or mapping there."""
     op: Literal[">=", "<=", "==", "!=", ">", "<"]

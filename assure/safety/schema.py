@@ -41,6 +41,10 @@ _FIXES = {
     "model_type": "give a mapping (key: value lines)",
     "too_short": "add at least one entry",
     "string_pattern_mismatch": "follow the pattern shown",
+    "union_tag_invalid": "use one of the kinds listed",
+    "union_tag_not_found": "add a kind field",
+    "greater_than_equal": "give a larger value",
+    "less_than_equal": "give a smaller value",
 }
 
 
@@ -59,7 +63,11 @@ def validate(model: type[M], data: Any, path: str | Path) -> M:
     except ValidationError as exc:
         err = exc.errors(include_url=False)[0]
         loc = tuple(p for p in err["loc"] if not _is_union_tag(p))
-        raise fail(path, data, loc, err["msg"], _FIXES.get(err["type"], "correct the value"))
+        if err["type"] in ("union_tag_invalid", "union_tag_not_found"):
+            # The error sits on the mapping; the field to fix is its discriminator.
+            loc += (str(err.get("ctx", {}).get("discriminator", "kind")).strip("'\""),)
+        fix = _FIXES.get(err["type"], "correct the value")
+        raise fail(path, data, loc, err["msg"], fix) from None
 
 
 def _is_union_tag(part: Any) -> bool:

@@ -1,0 +1,143 @@
+"""``render_report``: one self-contained HTML file (inline CSS and SVG, no external URL)."""
+
+from __future__ import annotations
+
+from datetime import UTC, datetime
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import jinja2
+
+from assure.fileio import atomic_write_text
+from assure.report import coverage_view, plots, tables
+from assure.report.drawings import argument_svg
+from assure.report.safety_view import anchor, ffa_view, requirement_rows, trace_matrix
+from assure.report.svg import reset_ids
+from assure.safety.criteria import run_key
+from assure.safety.evidence import EvidenceSet
+from assure.safety.ffa import Ffa
+from assure.safety.requirements import RequirementSet
+from assure.safety.trace import build_trace_graph, trace_defects
+
+
+def _environment() -> jinja2.Environment:
+    loader = jinja2.PackageLoader("assure.report", "templates")
+    env = jinja2.Environment(loader=loader, autoescape=True, undefined=jinja2.StrictUndefined,
+                             trim_blocks=True, lstrip_blocks=True)
+    env.filters["anchor"] = anchor
+    return env
+
+
+def build_context(
+    results: dict[str, Any], evidence: EvidenceSet | None, ffa: Ffa, requirements: RequirementSet,
+    root: str | Path = ".",
+) -> dict[str, Any]:
+    """Everything the template shows; each section is None/empty when its input is missing."""
+    reset_ids()
+    graph = build_trace_graph(ffa, requirements, evidence, root)
+    rows = requirement_rows(requirements, evidence)
+    return {
+        "title": "assure safety report",
+        "generated": datetime.now(UTC).isoformat(timespec="seconds"),
+        "evidence": evidence.to_dict() if evidence else None,
+        "code_version": results.get("code_version") or (evidence.code_version if evidence
+                                                          else "unknown"),
+        "requirements": rows,
+        "required_verdict": _overall(rows),
+        "defects": trace_defects(graph),
+        "paper": tables.paper_comparison(results),
+        "boxplots": plots.length_boxplots(_lengths(results)),
+        "training": _training(results),
+        "shield": {"columns": tables.SHIELD_KEYS, "rows": tables.shield_rows(results)},
+        "faults": {"svg": plots.fault_curves(tables.fault_curves(results)),
+                   "rows": tables.fault_rows(results)},
+        "coverage": coverage_view.coverage_view(results.get("coverage")),
+        "counterexamples": coverage_view.counterexample_cards(results.get("falsification")),
+        "falsification": results.get("falsification"),
+        "distinctness": _distinctness(results.get("distinctness")),
+        "ffa": ffa_view(ffa),
+        "matrix": trace_matrix(ffa, requirements, rows),
+        "argument": argument_svg(graph),
+        "commands": _commands(results),
+        "inputs": sorted((results.get("inputs") or {}).items()),
+        "n_runs": len(results.get("runs") or []),
+    }
+
+
+def _overall(rows: list[dict[str, Any]]) -> str:
+    verdicts = [r["verdict"] for r in rows if r["required"]]
+    if "fails" in verdicts:
+        return "fails"
+    return "no-evidence" if "no-evidence" in verdicts or not verdicts else "holds"
+
+
+def _lengths(results: dict[str, Any]) -> dict[str, dict[str, list[int]]]:
+    """Episode lengths per suite (paper configurations first), per navigator and shield."""
+    out: dict[str, dict[str, list[int]]] = {}
+    runs = [r for r in results.get("runs") or [] if isinstance(r.get("lengths"), list)]
+    for run in sorted(runs, key=lambda r: (tables.paper_config(r) is None,
+                                           _suite_order(run_key(r, "suite")))):
+        config = tables.paper_config(run)
+        panel = f"{config} (paper configuration)" if config else run_key(run, "suite")
+        out.setdefault(panel, {})[tables.nav_label(run)] = [int(v) for v in run["lengths"]]
+    return out
+
+
+def _suite_order(suite: str) -> tuple:
+    parts = suite.split("-")
+    return tuple(int(p) if p.isdigit() else 0 for p in parts[1:]) if suite.startswith(
+        "paper-") else (suite,)
+
+
+def _training(results: dict[str, Any]) -> list[dict[str, Any]]:
+    out = []
+    for entry in results.get("training") or []:
+        if not isinstance(entry, dict):
+            continue
+        log = entry.get("log") or []
+        out.append({"policy": str(entry.get("policy", "?")), "n_rows": len(log),
+                    "svg": plots.training_curves(str(entry.get("policy", "?")), log),
+                    "manifest": tables.generic_table(entry.get("manifest") or {})})
+    return out
+
+
+def _distinctness(section: Any) -> list[dict[str, Any]]:
+    """One view per training set checked; accepts one report or ``{spec: report}``."""
+    if not isinstance(section, dict) or not section:
+        return []
+    reports = section if all(isinstance(v, dict) for v in section.values()) and not any(
+        k in section for k in ("passed", "verdict", "counts")) else {"test suites": section}
+    return [{"name": name, "passed": rep.get("passed", rep.get("verdict")),
+             "table": tables.generic_table(rep)} for name, rep in sorted(reports.items())]
+
+
+def _commands(results: dict[str, Any]) -> dict[str, str]:
+    """The command that reproduces each figure (results["commands"] overrides the default)."""
+    yamls = [n for n in results.get("inputs") or {} if n.endswith((".yaml", ".yml"))
+             and not n.startswith("assure/data/")]
+    config = results.get("config") or next((n for n in yamls if "campaign" in n),
+                                            yamls[0] if yamls else "scenarios/campaign.yaml")
+    campaign = f"assure run-campaign --config {config}" + (" --quick" if results.get("quick")
+                                                           else "")
+    given = results.get("commands") if isinstance(results.get("commands"), dict) else {}
+    keys = ("tables", "boxplots", "training", "shield", "faults", "coverage",
+            "counterexamples", "distinctness", "evidence", "argument")
+    out = {k: str(given.get(k, campaign)) for k in keys}
+    out["report"] = str(given.get("report", "assure report --evidence DIR --out FILE"))
+    return out
+
+
+def render_html(context: dict[str, Any]) -> str:
+    """The report's HTML text from a context made by :func:`build_context`."""
+    css = resources.files("assure.report").joinpath("templates/report.css").read_text("utf-8")
+    return _environment().get_template("report.html.j2").render(css=css, **context)
+
+
+def render_report(
+    results: dict[str, Any], evidence: EvidenceSet | None, ffa: Ffa,
+    requirements: RequirementSet, out_path: str | Path, root: str | Path = ".",
+) -> Path:
+    """Render the report and write it atomically to ``out_path``."""
+    html = render_html(build_context(results, evidence, ffa, requirements, root))
+    return atomic_write_text(out_path, html)

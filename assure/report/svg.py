@@ -1,0 +1,73 @@
+"""Matplotlib figures as inline SVG text: no files, no external references, stable ids."""
+
+from __future__ import annotations
+
+import functools
+import io
+import itertools
+import re
+from collections.abc import Callable
+from typing import ParamSpec, TypeVar
+
+import matplotlib
+
+matplotlib.use("Agg")  # headless: the report is rendered on CI machines without a display
+
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+P = ParamSpec("P")
+R = TypeVar("R")
+
+STYLE = {
+    "svg.hashsalt": "assure",     # deterministic element ids, so reports diff cleanly
+    "svg.fonttype": "none",       # keep text as text: smaller, searchable, printable
+    "font.size": 9,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+}
+"""Matplotlib settings of the report's figures (applied per figure, never globally)."""
+
+
+def styled(draw: Callable[P, R]) -> Callable[P, R]:
+    """Run a plotting function under STYLE, so other matplotlib users are left alone."""
+
+    @functools.wraps(draw)
+    def wrapper(*args: P.args, **kwargs: P.kwargs) -> R:
+        with plt.rc_context(STYLE):
+            return draw(*args, **kwargs)
+
+    return wrapper
+
+
+_counter = itertools.count()
+
+
+def reset_ids() -> None:
+    """Number figures from 0 again: the same report renders to the same bytes."""
+    global _counter
+    _counter = itertools.count()
+
+
+def figure_svg(fig: Figure) -> str:
+    """The figure as an ``<svg>`` element; closes the figure.
+
+    Ids are prefixed per figure so several inline SVGs never share one, and the RDF metadata
+    (which names external vocabularies) is dropped.
+    """
+    buf = io.StringIO()
+    fig.savefig(buf, format="svg", metadata={"Date": None}, bbox_inches="tight")
+    plt.close(fig)
+    text = buf.getvalue()
+    text = text[text.index("<svg"):]
+    text = re.sub(r"<metadata>.*?</metadata>\s*", "", text, flags=re.S)
+    prefix = f"f{next(_counter)}-"
+    text = re.sub(r'id="([^"]+)"', lambda m: f'id="{prefix}{m.group(1)}"', text)
+    text = re.sub(r'href="#([^"]+)"', lambda m: f'href="#{prefix}{m.group(1)}"', text)
+    text = re.sub(r"url\(#([^)]+)\)", lambda m: f"url(#{prefix}{m.group(1)})", text)
+    return text.replace("<svg ", '<svg class="plot" role="img" ', 1)
+
+
+def new_figure(width: float, height: float, nrows: int = 1, ncols: int = 1, **kw):
+    """A figure and its axes (size in inches)."""
+    return plt.subplots(nrows, ncols, figsize=(width, height), squeeze=False, **kw)

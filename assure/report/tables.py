@@ -1,0 +1,187 @@
+"""Report data for tables: the paper's Tables 1-2 beside ours, shield, faults, generic dicts."""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from assure.data import paper_tables
+from assure.safety.criteria import run_key
+
+PAPER_SUITE = re.compile(r"^paper-(\d+)-(\d+)$")
+PAPER_NAMES = {"heuristic": "heuristic", "ppo": "ppo", "ppo-lstm-8": "ppo-lstm-8",
+               "ppo-lstm-16": "ppo-lstm-16"}
+"""Paper row -> our navigator name (a policy folder's last part, or a baseline)."""
+
+
+def paper_config(run: dict[str, Any]) -> str | None:
+    """``"32/128"`` for a run of suite ``paper-32-128``, else None."""
+    m = PAPER_SUITE.match(run_key(run, "suite"))
+    return f"{m.group(1)}/{m.group(2)}" if m else None
+
+
+def nav_label(run: dict[str, Any]) -> str:
+    """``ppo-lstm-8 (mask)``: navigator's short name with its shield and any fault."""
+    name = run_key(run, "navigator").rstrip("/").split("/")[-1]
+    extra = [run_key(run, "shield")] + ([run_key(run, "fault")] if run_key(run, "fault") != "none"
+                                        else [])
+    return f"{name} ({', '.join(extra)})"
+
+
+def paper_comparison(results: dict[str, Any]) -> dict[str, Any]:
+    """Tables 1 and 2: the paper's rows, then ours, one column per configuration."""
+    paper = paper_tables()
+    ours = [r for r in results.get("runs") or [] if paper_config(r) is not None]
+    configs = list(paper["configurations"])
+    configs += sorted({paper_config(r) for r in ours} - set(configs), key=_config_key)
+    return {
+        "configs": configs,
+        "episodes": paper["episodes"],
+        "reward": _rows(paper["mean_reward"], ours, configs, "mean_reward", _fmt_reward),
+        "success": _rows(paper["successes"], ours, configs, "successes", _fmt_success),
+        "has_ours": bool(ours),
+    }
+
+
+def _config_key(config: str) -> tuple[int, int]:
+    size, k = config.split("/")
+    return int(size), int(k)
+
+
+def _rows(paper: dict[str, list], ours: list[dict], configs: list[str], key: str,
+          fmt: Any) -> list[dict[str, Any]]:
+    n_paper = len(paper_tables()["configurations"])
+    best = [max(v[i] for v in paper.values()) for i in range(n_paper)]
+    rows = [{"label": f"paper: {name}", "source": "paper",
+             "cells": [{"text": f"{v:g}", "bold": v == best[i]} for i, v in enumerate(vals)]
+             + [{"text": "", "bold": False}] * (len(configs) - n_paper)}
+            for name, vals in paper.items()]
+    by_label: dict[str, dict[str, dict]] = {}
+    for run in ours:
+        by_label.setdefault(nav_label(run), {})[paper_config(run)] = run
+    for label, runs in sorted(by_label.items()):
+        cells = [{"text": fmt(runs[c], key) if c in runs else "–", "bold": False} for c in configs]
+        rows.append({"label": f"assure: {label}", "source": "assure", "cells": cells})
+    return rows
+
+
+def _fmt_reward(run: dict[str, Any], key: str) -> str:
+    v = run.get(key)
+    return f"{v:.2f}" if isinstance(v, int | float) else "–"
+
+
+def _fmt_success(run: dict[str, Any], key: str) -> str:
+    v, n = run.get(key), run.get("episodes")
+    if not isinstance(v, int | float):
+        return "–"
+    return f"{int(v)}" if n == 2000 else f"{int(v)}/{n}"
+
+
+SHIELD_KEYS = ("episodes", "collisions", "interventions", "intervention_rate",
+               "fallback_steps", "fallback_share", "halted", "success_rate_solvable")
+
+
+def shield_rows(results: dict[str, Any]) -> list[dict[str, Any]]:
+    """Shielded runs with their interventions and fallback share."""
+    out = []
+    for run in results.get("runs") or []:
+        if run_key(run, "shield") == "off":
+            continue
+        out.append({"navigator": run_key(run, "navigator"), "suite": run_key(run, "suite"),
+                    "shield": run_key(run, "shield"),
+                    "cells": [fmt_value(run.get(k)) for k in SHIELD_KEYS]})
+    return out
+
+
+def fmt_value(v: Any) -> str:
+    """A figure for a table cell."""
+    if v is None:
+        return "–"
+    if isinstance(v, bool):
+        return str(v).lower()
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    if isinstance(v, int):
+        return f"{v:,}"
+    return str(v)
+
+
+def parse_fault(spec: str) -> dict[str, float]:
+    """``"sensor-miss=0.05,wind=0.1"`` -> ``{"sensor-miss": 0.05, ...}``; bad parts skipped."""
+    out = {}
+    for part in str(spec).split(","):
+        name, _, value = part.partition("=")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            continue
+    return out
+
+
+def fault_curves(results: dict[str, Any]) -> dict[str, dict[str, list[tuple]]]:
+    """``{fault kind: {navigator (shield): [(level, collision rate, success rate)]}}``.
+
+    Only single-kind fault settings make a curve; a fault-free run of the same navigator,
+    suite and shield in the fault list is the curve's point at level 0.
+    """
+    curves: dict[str, dict[str, list[tuple]]] = {}
+    runs = [r for r in results.get("faults") or [] if r.get("episodes")]
+    clean = {_curve_key(r): r for r in runs if run_key(r, "fault") == "none"}
+    for run in runs:
+        faults = parse_fault(run_key(run, "fault"))
+        if len(faults) != 1:
+            continue
+        (kind, level), = faults.items()
+        label = f"{run_key(run, 'navigator').split('/')[-1]} ({run_key(run, 'shield')})"
+        points = curves.setdefault(kind, {}).setdefault(label, [])
+        points.append(_point(level, run))
+        zero = clean.get(_curve_key(run))
+        if zero is not None and not any(p[0] == 0.0 for p in points):
+            points.append(_point(0.0, zero))  # the fault-free run is each curve's origin
+    return curves
+
+
+def _curve_key(run: dict[str, Any]) -> tuple[str, str, str]:
+    return run_key(run, "navigator"), run_key(run, "suite"), run_key(run, "shield")
+
+
+def _point(level: float, run: dict[str, Any]) -> tuple[float, float, float]:
+    success = run.get("success_rate_solvable")
+    return (level, (run.get("collisions") or 0) / run["episodes"],
+            float(success) if success is not None else float("nan"))
+
+
+def fault_rows(results: dict[str, Any]) -> list[list[str]]:
+    """A row per fault-model run."""
+    keys = ("navigator", "suite", "shield", "fault")
+    return [[run_key(r, k) for k in keys] + [fmt_value(r.get(k)) for k in
+            ("episodes", "collisions", "successes", "success_rate_solvable", "halted")]
+            for r in results.get("faults") or []]
+
+
+def generic_table(data: dict[str, Any]) -> dict[str, Any]:
+    """Any results section as scalar rows, sub-tables (dicts) and list tables (lists of dicts)."""
+    scalars = [(k, fmt_value(v)) for k, v in data.items() if not isinstance(v, dict | list)]
+    subs = [(k, [(sk, fmt_value(sv)) for sk, sv in v.items() if not isinstance(sv, dict | list)])
+            for k, v in data.items() if isinstance(v, dict)]
+    lists = [_dict_table(k, v) for k, v in data.items() if isinstance(v, dict) and v
+             and all(isinstance(x, dict) for x in v.values())]
+    for k, v in data.items():
+        if isinstance(v, list) and v and all(isinstance(x, dict) for x in v):
+            cols = list(dict.fromkeys(c for x in v[:10] for c in x))[:8]
+            lists.append((k, cols, [[_short(x.get(c)) for c in cols] for x in v[:10]], len(v)))
+        elif isinstance(v, list):
+            scalars.append((k, _short(v)))
+    return {"scalars": scalars, "subs": [s for s in subs if s[1]], "lists": lists}
+
+
+def _dict_table(name: str, rows: dict[str, dict]) -> tuple[str, list[str], list[list[str]], int]:
+    """``{row: {col: value}}`` (e.g. counts per duplicate kind) as a list table."""
+    cols = list(dict.fromkeys(c for x in rows.values() for c in x))[:8]
+    body = [[str(k)] + [_short(x.get(c)) for c in cols] for k, x in list(rows.items())[:10]]
+    return name, ["", *cols], body, len(rows)
+
+
+def _short(v: Any) -> str:
+    text = fmt_value(v) if not isinstance(v, dict | list) else repr(v)
+    return text if len(text) <= 80 else text[:77] + "..."

@@ -1,0 +1,83 @@
+"""Acceptance criteria checked against the campaign results contract (common.md)."""
+
+from __future__ import annotations
+
+import fnmatch
+import re
+from typing import Any
+
+from assure.safety.requirements import Proportion, Selection
+
+RUN_DEFAULTS = {"fault": "none", "shield": "off", "suite": "", "navigator": ""}
+"""Values assumed for run keys a results file leaves out."""
+
+
+def select_runs(results: dict[str, Any], sel: Selection) -> list[dict[str, Any]]:
+    """The runs (fault-free, fault-model or both) whose keys match every glob of ``sel``."""
+    pools = {"runs": ["runs"], "faults": ["faults"], "all": ["runs", "faults"]}[sel.source]
+    runs = [r for name in pools for r in (results.get(name) or []) if isinstance(r, dict)]
+    return [r for r in runs if _matches(r, sel)]
+
+
+def _matches(run: dict[str, Any], sel: Selection) -> bool:
+    for key in ("navigator", "suite", "shield", "fault"):
+        value = run_key(run, key)
+        if not any(fnmatch.fnmatchcase(value, pat) for pat in getattr(sel, key)):
+            return False
+    if any(fnmatch.fnmatchcase(run_key(run, "suite"), pat) for pat in sel.exclude_suite):
+        return False
+    return sel.deterministic is None or bool(run.get("deterministic")) == sel.deterministic
+
+
+def run_key(run: dict[str, Any], key: str) -> str:
+    """A run's identifying key as text (``none``/``off`` when a fault or shield is absent)."""
+    value = run.get(key)
+    return RUN_DEFAULTS.get(key, "") if value is None else str(value)
+
+
+def run_label(run: dict[str, Any]) -> str:
+    """``heuristic | paper-32-128 | mask | none``: how the report names a run."""
+    return " | ".join(run_key(run, k) for k in ("navigator", "suite", "shield", "fault"))
+
+
+def expression(expr: str, run: dict[str, Any]) -> int | None:
+    """Evaluate ``a + b - c`` over a run's counts; None when a key is missing or not a count."""
+    total, sign = 0, 1
+    for token in re.findall(r"[+-]|[a-z_][a-z0-9_]*", expr):
+        if token in "+-":
+            sign = 1 if token == "+" else -1
+            continue
+        value = run.get(token)
+        if isinstance(value, bool) or not isinstance(value, int | float) or value != int(value):
+            return None
+        total += sign * int(value)
+    return total
+
+
+def missing_keys(expr: str, run: dict[str, Any]) -> list[str]:
+    """The keys of ``expr`` a run lacks (or holds as non-counts)."""
+    keys = re.findall(r"[a-z_][a-z0-9_]*", expr)
+    return [k for k in keys if expression(k, run) is None]
+
+
+def groups(crit: Proportion, runs: list[dict[str, Any]]) -> dict[tuple[str, ...], list[dict]]:
+    """Runs split by the criterion's ``group_by`` keys, in sorted group order."""
+    out: dict[tuple[str, ...], list[dict[str, Any]]] = {}
+    for run in runs:
+        out.setdefault(tuple(run_key(run, k) for k in crit.group_by), []).append(run)
+    return dict(sorted(out.items()))
+
+
+def item_inputs(runs: list[dict[str, Any]], inputs: dict[str, str], every_run: list[dict]) -> dict:
+    """The inputs an item rests on: all but the files of navigators and suites it did not use."""
+    used = {run_key(r, "navigator") for r in runs}
+    suites = {f"suite:{run_key(r, 'suite')}" for r in runs}
+    others = {run_key(r, "navigator") for r in every_run} - used
+    out = {}
+    for name, digest in inputs.items():
+        if name.startswith("suite:") and name not in suites:
+            continue
+        if any(o and name.startswith(o.rstrip("/") + "/") for o in others):
+            continue
+        out[name] = digest
+    return out

@@ -1,0 +1,173 @@
+"""Acceptance criteria over hand-made campaign results: holds, fails, no-evidence."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from assure.safety import (
+    check_requirements,
+    default_requirements_path,
+    load_evidence,
+    load_requirements,
+    write_evidence,
+)
+from assure.safety.requirements import RequirementSet
+
+CONFIGS = [(32, 32), (32, 64), (32, 128), (32, 256), (64, 64), (64, 128), (64, 256), (64, 512)]
+
+
+def run(size: int = 32, k: int = 32, shield: str = "mask", episodes: int = 2000, **extra) -> dict:
+    """A results-contract RUN with the counts a criterion reads."""
+    base = {"navigator": "policies/ppo-lstm-8", "suite": f"paper-{size}-{k}", "size": size,
+            "n_obstacles": k, "shield": shield, "fault": "none", "deterministic": False,
+            "episodes": episodes, "successes": episodes, "collisions": 0, "timeouts": 0,
+            "halted": 0, "solvable": episodes, "halted_unsolvable": 0}
+    return base | extra
+
+
+@pytest.fixture(scope="module")
+def reqs() -> RequirementSet:
+    return load_requirements(default_requirements_path())
+
+
+def item(evidence, item_id: str):
+    return next(i for i in evidence.items() if i.id == item_id)
+
+
+def test_zero_collisions_in_16000_episodes_holds(reqs) -> None:
+    ev = check_requirements(reqs, {"runs": [run(s, k) for s, k in CONFIGS]})
+    it = item(ev, "REQ-001.1/policies/ppo-lstm-8/mask")
+    assert it.verdict == "holds"
+    assert it.sentence == ("0 collisions in 16,000 episodes: collision probability under "
+                           "1.9e-4 at 95%")
+    assert it.bound == pytest.approx(1 - 0.05 ** (1 / 16_000))
+    assert it.details["events"] == 0 and it.details["trials"] == 16_000
+
+
+def test_one_collision_fails(reqs) -> None:
+    runs = [run(s, k) for s, k in CONFIGS]
+    runs[3] = run(32, 256, collisions=1, successes=1999)
+    ev = check_requirements(reqs, {"runs": runs})
+    assert item(ev, "REQ-001.1/policies/ppo-lstm-8/mask").verdict == "fails"
+    assert ev.get("REQ-001").verdict == "fails" and ev.verdict == "fails"
+
+
+def test_too_few_episodes_or_configurations_is_no_evidence(reqs) -> None:
+    short = check_requirements(reqs, {"runs": [run(s, k, episodes=100) for s, k in CONFIGS]})
+    it = item(short, "REQ-001.1/policies/ppo-lstm-8/mask")
+    assert it.verdict == "no-evidence" and "2,000 needed" in it.sentence
+    few = check_requirements(reqs, {"runs": [run(32, 32)]})
+    assert "8 needed" in item(few, "REQ-001.1/policies/ppo-lstm-8/mask").sentence
+
+
+def test_groups_are_judged_separately(reqs) -> None:
+    runs = [run(s, k) for s, k in CONFIGS] + [run(s, k, shield="mask+rta") for s, k in CONFIGS]
+    runs[-1] = run(64, 512, shield="mask+rta", collisions=2, successes=1998)
+    ev = check_requirements(reqs, {"runs": runs})
+    assert item(ev, "REQ-001.1/policies/ppo-lstm-8/mask").verdict == "holds"
+    assert item(ev, "REQ-001.1/policies/ppo-lstm-8/mask+rta").verdict == "fails"
+
+
+def test_success_rate_and_halting_on_unsolvable(reqs) -> None:
+    good = run(32, 256, shield="mask+rta", episodes=2000, successes=1900, solvable=1900,
+               halted=100, halted_unsolvable=100)
+    bad = run(32, 128, shield="mask+rta", episodes=2000, successes=1800, solvable=1900,
+              halted=50, halted_unsolvable=50, timeouts=150)
+    ev = check_requirements(reqs, {"runs": [good, bad]})
+    assert item(ev, "REQ-003.1/policies/ppo-lstm-8/paper-32-256").verdict == "holds"
+    failed = item(ev, "REQ-003.1/policies/ppo-lstm-8/paper-32-128")
+    assert failed.verdict == "fails" and failed.measured == pytest.approx(1800 / 1900)
+    halting = item(ev, "REQ-004.1/policies/ppo-lstm-8")
+    assert halting.verdict == "fails" and halting.details["trials"] == 200
+    assert item(ev, "REQ-004.2/policies/ppo-lstm-8").verdict == "fails"
+
+
+def test_missing_metrics_and_sections_are_no_evidence(reqs) -> None:
+    incomplete = run()
+    del incomplete["collisions"]
+    ev = check_requirements(reqs, {"runs": [incomplete]})
+    it = item(ev, "REQ-001.1/policies/ppo-lstm-8/mask")
+    assert it.verdict == "no-evidence" and "'collisions'" in it.sentence
+    assert ev.get("REQ-006").verdict == "no-evidence"
+    assert ev.get("REQ-011").verdict == "no-evidence" and not ev.get("REQ-011").items
+
+
+def test_value_criteria(reqs) -> None:
+    results = {"runs": [], "coverage": {"percent": 97.5},
+               "distinctness": {"a/training_set.json": {"passed": True},
+                                "b/training_set.json": {"passed": False}},
+               "falsification": {"counterexamples": [{}, {}]}}
+    ev = check_requirements(reqs, results)
+    assert ev.get("REQ-006").verdict == "holds"
+    assert "97.5 (needs >= 95)" in ev.get("REQ-006").items[0].sentence
+    verdicts = {i.id: i.verdict for i in ev.get("REQ-005").items}
+    assert verdicts == {"REQ-005.1/a/training_set.json": "holds",
+                        "REQ-005.1/b/training_set.json": "fails"}
+    assert ev.get("REQ-010").items[0].measured == 2
+    low = check_requirements(reqs, {"coverage": {"percent": 50.0}})
+    assert low.get("REQ-006").verdict == "fails"
+
+
+def test_fault_runs_are_read_from_the_faults_list(reqs) -> None:
+    faulty = run(32, 128, fault="sensor-miss=0.05", episodes=500, collisions=10, successes=480,
+                 solvable=495)
+    ev = check_requirements(reqs, {"runs": [], "faults": [faulty]})
+    it = item(ev, "REQ-007.1/policies/ppo-lstm-8/mask/sensor-miss=0.05")
+    assert it.verdict == "holds" and it.details["events"] == 10
+    assert ev.get("REQ-008").verdict == "no-evidence"
+
+
+def test_item_inputs_leave_out_other_navigators(reqs) -> None:
+    inputs = {"policies/ppo-lstm-8/model.safetensors": "a" * 64,
+              "policies/ppo/model.safetensors": "b" * 64, "scenarios/campaign.yaml": "c" * 64}
+    other = run(navigator="policies/ppo")
+    ev = check_requirements(reqs, {"runs": [run(), other], "inputs": inputs})
+    names = set(item(ev, "REQ-001.1/policies/ppo-lstm-8/mask").inputs)
+    assert "policies/ppo-lstm-8/model.safetensors" in names
+    assert "scenarios/campaign.yaml" in names
+    assert "policies/ppo/model.safetensors" not in names
+
+
+def test_evidence_round_trip_and_determinism(reqs, tmp_path: Path) -> None:
+    results = {"runs": [run(s, k) for s, k in CONFIGS], "code_version": "0.1+test",
+               "inputs": {"x": "d" * 64}}
+    a = check_requirements(reqs, results, created="2026-01-01T00:00:00+00:00")
+    b = check_requirements(reqs, results, created="2026-01-01T00:00:00+00:00")
+    assert a.to_dict() == b.to_dict()
+    path = write_evidence(tmp_path / "evidence.json", a)
+    back = load_evidence(tmp_path)
+    assert back.to_dict() == a.to_dict() and load_evidence(path).verdict == a.verdict
+    doc = a.to_dict()
+    assert doc["requirements"]["REQ-001"]["required"] is True
+    assert doc["inputs"]["x"] == "d" * 64 and doc["code_version"] == "0.1+test"
+
+
+def test_bad_evidence_file_is_an_input_error(tmp_path: Path) -> None:
+    from assure.errors import InputError
+
+    (tmp_path / "evidence.json").write_text('{"format": "other"}', encoding="utf-8")
+    with pytest.raises(InputError, match="format"):
+        load_evidence(tmp_path)
+    (tmp_path / "evidence.json").write_text("{", encoding="utf-8")
+    with pytest.raises(InputError, match="not valid JSON"):
+        load_evidence(tmp_path)
+
+
+def test_other_suites_criterion_leaves_paper_suites_out(reqs) -> None:
+    edge = run(suite="edge-cases", episodes=300)
+    ev = check_requirements(reqs, {"runs": [run(32, 32), edge]})
+    ids = [i.id for i in ev.get("REQ-001").items if i.criterion == "REQ-001.2"]
+    assert ids == ["REQ-001.2/policies/ppo-lstm-8/mask/edge-cases"]
+
+
+def test_distinct_thresholds_come_from_the_data(reqs, tmp_path: Path) -> None:
+    from assure.errors import InputError
+    from assure.safety import distinct_thresholds
+
+    thresholds = distinct_thresholds(reqs)
+    assert thresholds.max_exact_fraction == reqs.thresholds["distinct"]["max_exact_fraction"]
+    bad = reqs.model_copy(update={"thresholds": {"distinct": {"max_exact": 0}}})
+    with pytest.raises(InputError, match="thresholds.distinct.max_exact"):
+        distinct_thresholds(bad)
