@@ -30,6 +30,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                         help="YAML/JSON mapping of DistinctThresholds fields")
     parser.add_argument("--limit", type=int, help="compare only the first N training layouts")
     parser.add_argument("--examples", type=int, default=5, help="example pairs per kind")
+    parser.add_argument("--workers", type=int, default=1,
+                        help="processes regenerating a spec's lessons (default 1)")
+    parser.add_argument("--scenario-features", action="store_true",
+                        help="add the scenario-coverage features to the table (slower)")
     parser.add_argument("--no-near", action="store_true",
                         help="skip the near-duplicate check (the slowest)")
     parser.set_defaults(run=_run)
@@ -38,11 +42,14 @@ def register(sub: argparse._SubParsersAction) -> None:
 def _run(args: argparse.Namespace) -> int:
     if args.examples < 0:
         raise InputError(f"--examples {args.examples}: must be 0 or more")
+    if args.workers < 1:
+        raise InputError(f"--workers {args.workers}: must be at least 1")
     thresholds = _thresholds(args.thresholds)
     test = load_suite(args.test)
     if not test:
         raise InputError(f"{args.test}: the test suite holds no layouts")
-    options = DistinctOptions(n_examples=args.examples, near=not args.no_near)
+    options = DistinctOptions(n_examples=args.examples, near=not args.no_near,
+                              workers=args.workers, scenario_features=args.scenario_features)
     report = check_distinct(args.train, test, thresholds, limit=args.limit, options=options)
     if args.out:
         atomic_write_json(args.out, report.to_dict())
@@ -80,9 +87,13 @@ def _text(report: DistinctnessReport) -> str:
         lines.append(f"{row.feature:<14}{_num(row.train_mean):>12}{_num(row.test_mean):>12}"
                      f"{_num(row.ks_statistic):>8}{_num(row.p_value):>10}")
     for ex in report.examples:
-        note = f" ({ex.note})" if ex.note else ""
-        lines.append(f"  {ex.kind}: test {ex.test_label} = {ex.symmetry} of train "
-                     f"{ex.train_label} (J={ex.jaccard:.2f}){note}")
+        train = f"train {ex.train_label}" + (
+            f" (lesson {ex.train_lesson})" if ex.train_lesson is not None else "")
+        image = train if ex.symmetry == "identity" else f"{ex.symmetry} of {train}"
+        extra = [f"J={ex.jaccard:.2f}"] if ex.kind == "near" else []
+        extra += [ex.note] if ex.note else []
+        tail = f" [{'; '.join(extra)}]" if extra else ""
+        lines.append(f"  {ex.kind}: test {ex.test_label} = {image}{tail}")
     lines.append(f"verdict: {report.verdict}")
     return "\n".join(lines)
 

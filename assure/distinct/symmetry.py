@@ -82,10 +82,21 @@ def cell_permutation(name: str, size: tuple[int, int]) -> np.ndarray:
 
 
 def map_grids(name: str, blocked: np.ndarray) -> np.ndarray:
-    """Apply the symmetry to a (B, W, H) stack of grids; returns (B, W', H')."""
-    n, w, h = blocked.shape
-    if name == "identity":
-        return blocked
-    out = np.empty((n, w * h), dtype=blocked.dtype)
-    out[:, cell_permutation(name, (w, h))] = blocked.reshape(n, w * h)
-    return out.reshape(n, *image_size(name, (w, h)))
+    """Apply the symmetry to a (B, W, H) stack of grids; returns (B, W', H').
+
+    Strided views, one copy: the same mapping as :func:`map_cells` (the tests hold them
+    to it), at memory speed rather than fancy-indexing speed.
+    """
+    views = {
+        "identity": lambda g: g,
+        "rot90": lambda g: g[:, :, ::-1].swapaxes(1, 2),
+        "rot180": lambda g: g[:, ::-1, ::-1],
+        "rot270": lambda g: g[:, ::-1, :].swapaxes(1, 2),
+        "flip_x": lambda g: g[:, ::-1, :],
+        "flip_y": lambda g: g[:, :, ::-1],
+        "transpose": lambda g: g.swapaxes(1, 2),
+        "anti_transpose": lambda g: g[:, ::-1, ::-1].swapaxes(1, 2),
+    }
+    if name not in views:
+        raise ValueError(f"unknown symmetry {name!r}; one of {', '.join(SYMMETRIES)}")
+    return np.ascontiguousarray(views[name](blocked))

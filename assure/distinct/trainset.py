@@ -1,64 +1,27 @@
-"""Training sets: the ``training_set.json`` spec (regenerated in blocks) or stored layouts.
+"""Training sets as blocks of layouts: regenerated from a spec, or read from a suite.
 
-A spec names, per curriculum lesson, the stream its layouts came from; lesson i's layouts
-are exactly the first ``n_layouts`` of ``LayoutStream(SamplerSpec(size, n_obstacles, seed))``.
-Regenerating them in blocks lets a check run over millions of training layouts without
-holding them: memory is one block.
+Regenerating in blocks lets a check run over millions of training layouts without holding
+them: memory is one block.
 """
 
 from __future__ import annotations
 
 import json
 import os
-from collections.abc import Iterator, Sequence
+from collections.abc import Collection, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from assure.distinct.spec import SPEC_NAME, TrainingSpec, read_training_spec
 from assure.errors import InputError
 from assure.world.batch import LayoutBatch, group_by_size
 from assure.world.layout import Layout
 from assure.world.sampling import CHUNK, LayoutStream, SamplerSpec
 from assure.world.suite import load_suite
 
-SAMPLER = "assure.world.sampling.LayoutStream"
-"""The one sampler a spec may name."""
-
-SPEC_NAME = "training_set.json"
-"""File name of the spec inside a policy folder."""
-
 BLOCK = 64 * CHUNK
 """Training layouts per block: big enough to amortise numpy calls, small in memory."""
-
-
-@dataclass(frozen=True)
-class Lesson:
-    """One curriculum lesson's share of the training layouts."""
-
-    lesson: int
-    """Lesson number, as the training log has it."""
-    size: tuple[int, int]
-    """Grid width and height."""
-    n_obstacles: int
-    """Obstacles per layout."""
-    seed: int
-    """Seed of the lesson's layout stream."""
-    n_layouts: int
-    """How many layouts of the stream the lesson used (its first ones)."""
-
-
-@dataclass(frozen=True)
-class TrainingSpec:
-    """A training set as a recipe: regenerate it instead of storing it."""
-
-    lessons: tuple[Lesson, ...]
-    """The lessons, in training order."""
-    source: str = "<spec>"
-    """Where the spec came from (for messages and reports)."""
-
-    @property
-    def n_layouts(self) -> int:
-        return sum(lesson.n_layouts for lesson in self.lessons)
 
 
 @dataclass(frozen=True)
@@ -73,85 +36,38 @@ class TrainBlock:
     """Lesson the block belongs to (None for stored layouts)."""
 
 
-def read_training_spec(spec: str | os.PathLike[str] | dict[str, Any]) -> TrainingSpec:
-    """Load and validate a spec (a path, a policy folder holding one, or the parsed dict)."""
-    if isinstance(spec, dict):
-        return _parse_spec(spec, "training spec")
-    path = Path(spec)
-    if path.is_dir():
-        path = path / SPEC_NAME
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError(f"{path}: no such file; give a {SPEC_NAME} or a suite") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read ({exc})") from None
-    except json.JSONDecodeError as exc:
-        raise InputError(f"{path}: not valid JSON at line {exc.lineno}: {exc.msg}") from None
-    return _parse_spec(data, str(path))
-
-
-def _parse_spec(data: Any, where: str) -> TrainingSpec:
-    if not isinstance(data, dict):
-        raise InputError(f"{where}: expected a JSON object with sampler, chunk and lessons")
-    if data.get("sampler") != SAMPLER:
-        raise InputError(
-            f"{where}: field 'sampler' is {data.get('sampler')!r}; only {SAMPLER!r} can be "
-            "regenerated"
-        )
-    if data.get("chunk") != CHUNK:
-        raise InputError(
-            f"{where}: field 'chunk' is {data.get('chunk')!r} but this assure draws chunks of "
-            f"{CHUNK}; the layouts cannot be regenerated: use the assure version that trained"
-        )
-    lessons = data.get("lessons")
-    if not isinstance(lessons, list) or not lessons:
-        raise InputError(f"{where}: field 'lessons' must be a non-empty list of lessons")
-    return TrainingSpec(tuple(_lesson(d, f"{where}: lessons[{i}]") for i, d in enumerate(lessons)),
-                        where)
-
-
-def _int_field(data: dict[str, Any], key: str, where: str, lo: int) -> int:
-    value = data.get(key)
-    if not isinstance(value, int) or isinstance(value, bool) or value < lo:
-        raise InputError(f"{where}: field '{key}' must be an integer >= {lo}, got {value!r}")
-    return value
-
-
-def _lesson(data: Any, where: str) -> Lesson:
-    if not isinstance(data, dict):
-        raise InputError(f"{where}: expected an object with lesson, size, n_obstacles, seed, "
-                         "n_layouts")
-    size = data.get("size")
-    if not (isinstance(size, list) and len(size) == 2
-            and all(isinstance(v, int) and not isinstance(v, bool) and v >= 1 for v in size)):
-        raise InputError(f"{where}: field 'size' must be [width, height], got {size!r}")
-    lesson = Lesson(
-        _int_field(data, "lesson", where, 0),
-        (size[0], size[1]),
-        _int_field(data, "n_obstacles", where, 0),
-        _int_field(data, "seed", where, 0),
-        _int_field(data, "n_layouts", where, 0),
-    )
-    try:
-        SamplerSpec(lesson.size, lesson.n_obstacles, lesson.seed)
-    except InputError as exc:
-        raise InputError(f"{where}: field 'n_obstacles': {exc}") from None
-    return lesson
-
-
 def spec_blocks(
-    spec: TrainingSpec, limit: int | None = None, block: int = BLOCK
+    spec: TrainingSpec,
+    limit: int | None = None,
+    block: int = BLOCK,
+    lessons: Collection[int] | None = None,
 ) -> Iterator[TrainBlock]:
-    """Regenerate the spec's layouts in order, ``block`` at a time (the first ``limit``)."""
-    offset, left = 0, spec.n_layouts if limit is None else min(limit, spec.n_layouts)
+    """Regenerate the spec's layouts in order, ``block`` at a time (the first ``limit``).
+
+    ``lessons``: positions in ``spec.lessons`` to regenerate (default all); offsets stay
+    those of the whole set, so a set split over workers keeps one numbering.
+    """
+    offset = 0
+    for pos, (lesson, todo) in enumerate(zip(spec.lessons, lesson_counts(spec, limit),
+                                             strict=True)):
+        if lessons is None or pos in lessons:
+            stream = LayoutStream(SamplerSpec(lesson.size, lesson.n_obstacles, lesson.seed))
+            done = 0
+            while done < todo:
+                batch = stream.take(min(block, todo - done))
+                yield TrainBlock(batch, offset + done, lesson.lesson)
+                done += len(batch)
+        offset += todo
+
+
+def lesson_counts(spec: TrainingSpec, limit: int | None) -> list[int]:
+    """Layouts used per lesson when only the first ``limit`` of the set are compared."""
+    left = spec.n_layouts if limit is None else limit
+    out = []
     for lesson in spec.lessons:
-        stream = LayoutStream(SamplerSpec(lesson.size, lesson.n_obstacles, lesson.seed))
-        todo = min(lesson.n_layouts, left)
-        while todo > 0:
-            batch = stream.take(min(block, todo))
-            yield TrainBlock(batch, offset, lesson.lesson)
-            offset, todo, left = offset + len(batch), todo - len(batch), left - len(batch)
+        out.append(min(lesson.n_layouts, max(left, 0)))
+        left -= out[-1]
+    return out
 
 
 def stored_blocks(batches: Sequence[LayoutBatch], block: int = BLOCK) -> Iterator[TrainBlock]:
