@@ -36,6 +36,31 @@ def summarize(result: EvalResult) -> dict[str, Any]:
         "mean_success_length": float(steps[success].mean()) if success.any() else None,
         "spl": spl(result),
     }
+    out.update(shield_summary(result))
+    return out
+
+
+def shield_summary(result: EvalResult) -> dict[str, Any]:
+    """Shield and runtime-assurance aggregates, where those columns are present.
+
+    ``intervention_rate`` is per step (overrides / moves), ``intervention_episode_rate`` the
+    share of episodes with at least one override, ``fallback_share`` the share of moves the
+    runtime-assurance fallback chose (what the navigator did not do itself).
+    """
+    c, out = result.columns, {}
+    total_steps = int(c["steps"].sum())
+    if "interventions" in c:
+        n = c["interventions"].astype(np.int64)
+        out["interventions"] = int(n.sum())
+        out["intervention_rate"] = _ratio(int(n.sum()), total_steps)
+        out["episodes_with_interventions"] = int((n > 0).sum())
+        out["intervention_episode_rate"] = _ratio(int((n > 0).sum()), len(result))
+    if "fallback_steps" in c:
+        f = int(c["fallback_steps"].sum())
+        out["fallback_steps"] = f
+        out["fallback_share"] = _ratio(f, total_steps)
+    if "rta_takeovers" in c:
+        out["rta_takeovers"] = int(c["rta_takeovers"].sum())
     return out
 
 

@@ -28,6 +28,11 @@ def make_navigator(name: str) -> Navigator:
     if (path / "manifest.json").is_file():
         import importlib
 
+        import torch
+
+        # The policies are tiny: one thread is faster than several, and leaves the other
+        # cores to parallel workers.
+        torch.set_num_threads(1)
         return importlib.import_module(POLICY_LOADER).load_navigator(path)
     raise InputError(
         f"--navigator {name!r}: not a baseline ({', '.join(BASELINES)}) "

@@ -1,0 +1,193 @@
+"""The mask shield: no move into a sensed-blocked cell is ever executed.
+
+Pre-emptive shielding (Alshiekh et al., "Safe Reinforcement Learning via Shielding",
+AAAI 2018): the shield sits between the navigator and the drone and removes, from the
+N/E/S/W sensing, every move that leads into an obstacle or off the grid before it is
+taken. What it keeps is the navigator's own preference:
+
+- deterministic mode: the navigator's most probable move if safe, else its most probable
+  safe move (first on ties, as ``choose`` breaks them);
+- sampled mode: the navigator's sampled move if safe, else a fresh draw from its
+  distribution renormalised over the safe moves. Together that is exactly a sample from
+  the renormalised safe distribution, and it uses the same one uniform number per drone
+  as an unshielded run, so shielded and unshielded runs of one seed agree wherever the
+  shield does not act;
+- if the navigator puts no probability on any safe move: uniform over the safe moves;
+- if every move is blocked: halt (land and await rescue), never a collision.
+
+An inner navigator that halts by itself is let halt. The guarantee rests on the sensing
+being right: a blocked neighbour that reads free is a move the shield cannot stop (see
+``assure.shield.faults`` and docs/shield.md). With ``remember=True`` the shield also masks
+moves off the grid and into obstacles it sensed earlier in the episode, which stops a
+sensor miss of an obstacle already seen, if the GPS position is right.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from assure.navigators.base import Navigator, uniform_over
+from assure.shield.base import NavigatorWrapper, WrappedState, active_rows
+from assure.shield.log import InterventionLog
+from assure.shield.sensing import record_sensing, remembered_blocked
+from assure.world.actions import HALT
+from assure.world.gridbatch import View
+
+
+def pick(probs: np.ndarray, deterministic: bool, u: np.ndarray) -> np.ndarray:
+    """``choose`` with its uniform numbers given: what the navigator alone would do."""
+    total = probs.sum(axis=1)
+    if deterministic:
+        actions = probs.argmax(axis=1)
+    else:
+        cdf = np.cumsum(probs, axis=1) / np.where(total > 0, total, 1.0)[:, None]
+        actions = np.minimum((cdf < u[:, None]).sum(axis=1), 3)
+    return np.where(total > 0, actions, HALT)
+
+
+def safe_distribution(probs: np.ndarray, blocked: np.ndarray) -> np.ndarray:
+    """Rows renormalised over the unblocked moves (uniform over them if the navigator gave
+    them no weight; all zero where every move is blocked or the navigator halts)."""
+    masked = np.where(blocked, 0.0, probs)
+    total = masked.sum(axis=1, keepdims=True)
+    safe = np.divide(masked, total, out=np.zeros_like(masked), where=total > 0)
+    wants_move = (probs.sum(axis=1, keepdims=True) > 0) & (total <= 0)
+    return np.where(wants_move, uniform_over(~blocked), safe)
+
+
+def override(
+    probs: np.ndarray,
+    blocked: np.ndarray,
+    proposed: np.ndarray,
+    u: np.ndarray,
+    deterministic: bool,
+) -> np.ndarray:
+    """Replacement moves for rows whose proposed move (0..3) is blocked."""
+    safe = safe_distribution(probs, blocked)
+    if deterministic:
+        return pick(safe, True, u)
+    # The uniform number that picked the blocked move, rescaled to its interval, is again
+    # uniform on [0, 1) and independent of the choice: a fresh draw without using the rng.
+    total = probs.sum(axis=1)
+    rows = np.arange(len(probs))
+    p = probs[rows, proposed] / total
+    lo = np.cumsum(probs, axis=1)[rows, proposed] / total - p
+    fresh = np.where(p > 0, np.clip((u - lo) / np.where(p > 0, p, 1.0), 0.0, 1.0), u)
+    out = pick(safe, False, fresh)
+    # Rounding in a cumulative sum must never land on a zero-weight (blocked) move: the
+    # guarantee may not rest on floating point, so such a draw takes the most probable.
+    slip = (out != HALT) & blocked[rows, np.minimum(out, 3)]
+    out[slip] = pick(safe[slip], True, fresh[slip])
+    return out
+
+
+def proposes_blocked(table: np.ndarray, actions: np.ndarray) -> np.ndarray:
+    """Bool (B,): the action is a move whose column (of the first four) in ``table`` is set.
+
+    ``table`` is an observation (B, 6) or a blocked-move mask (B, 4).
+    """
+    # A flat gather is the cheapest lookup numpy has, and this runs at every step.
+    flat = np.ascontiguousarray(table).ravel()
+    sensed = flat[np.arange(len(actions)) * table.shape[1] + np.minimum(actions, 3)]
+    return (actions != HALT) & (sensed > 0.5)
+
+
+@dataclass
+class ShieldState:
+    """The mask shield's own memory."""
+
+    log: InterventionLog
+    """Overrides per episode."""
+    known: np.ndarray | None
+    """Obstacles sensed so far (B, W, H), when the shield remembers; else None."""
+
+
+class ShieldedNavigator(NavigatorWrapper):
+    """Any navigator, with every move into a sensed-blocked cell masked out.
+
+    Example:
+        >>> from assure.navigators.registry import make_navigator
+        >>> from assure.evaluation.runner import evaluate_config
+        >>> nav = ShieldedNavigator(make_navigator("random"))
+        >>> result = evaluate_config(nav, 8, 16, episodes=50, seed=0)
+        >>> int((result.columns["outcome"] == "collision").sum())
+        0
+    """
+
+    kind = "mask"
+
+    def __init__(
+        self,
+        inner: Navigator,
+        max_events: int = 16,
+        log_events: bool = False,
+        remember: bool = False,
+    ) -> None:
+        super().__init__(inner)
+        self.max_events = max_events
+        """Override events kept per episode (counts are always exact)."""
+        self.log_events = log_events
+        """Add the ``intervention_log`` column (a list of event dicts per episode). Off by
+        default: columns stay numeric for stores that expect arrays; the events are in the
+        state's InterventionLog either way."""
+        self.remember = remember
+        """Also mask moves off the grid and into obstacles sensed earlier in the episode
+        (see assure.shield.sensing): a defence against sensor misses that trusts the GPS."""
+        if remember:
+            self.name = f"{inner.name}+mask+memory"
+
+    def initial_own(self, n: int, view: View) -> ShieldState:
+        known = np.zeros((n, *view.size), dtype=bool) if self.remember else None
+        return ShieldState(InterventionLog(n, self.max_events), known)
+
+    def reset_own(self, own: ShieldState, index: np.ndarray, view: View) -> ShieldState:
+        own.log.reset(index)
+        if own.known is not None:
+            own.known[index] = False
+        return own
+
+    def own_stats(self, own: ShieldState) -> dict[str, np.ndarray]:
+        stats = {"interventions": own.log.counts.copy()}
+        if self.log_events:
+            stats["intervention_log"] = own.log.per_episode()
+        return stats
+
+    def blocked_moves(self, view: View, own: ShieldState) -> np.ndarray:
+        """Bool (B, 4): the moves the shield forbids."""
+        if own.known is None:
+            return view.blocked
+        record_sensing(own.known, view, active_rows(view))
+        return view.blocked | remembered_blocked(own.known, view)
+
+    def distribution(self, view: View, state: WrappedState) -> tuple[np.ndarray, Any]:
+        """The inner distribution renormalised over the safe moves (no logging)."""
+        probs, state.inner = self.inner.distribution(view, state.inner)
+        return safe_distribution(probs, self.blocked_moves(view, state.own)), state
+
+    def predict(
+        self, view: View, state: WrappedState, deterministic: bool, rng: np.random.Generator
+    ) -> tuple[np.ndarray, WrappedState]:
+        """The navigator's move where safe, else the shield's; overrides are logged."""
+        probs, state.inner = self.inner.distribution(view, state.inner)
+        u = rng.random(probs.shape[0])
+        actions = pick(probs, deterministic, u)
+        if not self.remember:
+            # The check reads the observation itself (the cheapest gather, at every step);
+            # the blocked mask is only built when some move must be replaced.
+            blocked, bad = None, proposes_blocked(view.obs, actions)
+        else:
+            blocked = self.blocked_moves(view, state.own)
+            bad = proposes_blocked(blocked, actions)
+        active = active_rows(view)
+        if bad.any():
+            idx = np.flatnonzero(bad)
+            blocked = view.blocked if blocked is None else blocked
+            proposed = actions[idx]
+            actions[idx] = override(probs[idx], blocked[idx], proposed, u[idx], deterministic)
+            live = idx[active[idx]]
+            state.own.log.record(live, view.position[live], proposed[active[idx]], actions[live])
+        state.own.log.tick(active)
+        return actions, state

@@ -1,0 +1,54 @@
+"""Small navigators and views for the shield tests."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from assure.navigators.base import Navigator
+from assure.world.actions import MOVES
+from assure.world.gridbatch import View
+
+
+class FixedNavigator(Navigator):
+    """Returns the same given distribution rows at every step."""
+
+    name = "fixed"
+
+    def __init__(self, probs: np.ndarray) -> None:
+        self.probs = np.asarray(probs, dtype=np.float64)
+
+    def distribution(self, view: View, state: Any) -> tuple[np.ndarray, Any]:
+        return np.broadcast_to(self.probs, (view.obs.shape[0], 4)).copy(), state
+
+
+class RecordingOscillator(Navigator):
+    """A fake recurrent navigator: its memory is the list of positions it was shown, and it
+    alternates N and S (so it never makes progress on its own)."""
+
+    name = "oscillator"
+    stochastic = False
+
+    def initial_state(self, n: int, view: View) -> list[np.ndarray]:
+        return []
+
+    def distribution(self, view: View, state: list[np.ndarray]) -> tuple[np.ndarray, Any]:
+        probs = np.zeros((view.obs.shape[0], 4))
+        probs[:, 0 if len(state) % 2 == 0 else 2] = 1.0
+        return probs, [*state, view.position.copy()]
+
+
+def pattern_view(patterns: np.ndarray, size: tuple[int, int] = (9, 9)) -> View:
+    """Views of drones at the grid centre whose sensing reads the given (B, 4) patterns."""
+    n = len(patterns)
+    obs = np.zeros((n, 6), dtype=np.float32)
+    obs[:, :4] = patterns
+    obs[:, 4] = 1.0
+    centre = np.tile([size[0] // 2, size[1] // 2], (n, 1))
+    return View(obs, centre, centre + MOVES[1] * 2, size)
+
+
+def all_patterns() -> np.ndarray:
+    """The 16 blocked-neighbour patterns (16, 4) bool, N, E, S, W."""
+    return ((np.arange(16)[:, None] >> np.arange(4)) & 1).astype(bool)
