@@ -57,8 +57,12 @@ def choose(probs: np.ndarray, deterministic: bool, rng: np.random.Generator) -> 
     Draws one uniform number per row whatever the mode, so a seed gives the same random
     stream in both modes and shielded runs stay comparable.
     """
+    return choose_with(probs, deterministic, rng.random(probs.shape[0]))
+
+
+def choose_with(probs: np.ndarray, deterministic: bool, u: np.ndarray) -> np.ndarray:
+    """:func:`choose` with its uniform numbers given (one per row)."""
     total = probs.sum(axis=1)
-    u = rng.random(probs.shape[0])
     if deterministic:
         actions = probs.argmax(axis=1)
     else:

@@ -29,23 +29,12 @@ from typing import Any
 
 import numpy as np
 
-from assure.navigators.base import Navigator, uniform_over
+from assure.navigators.base import Navigator, choose_with, uniform_over
 from assure.shield.base import NavigatorWrapper, WrappedState, active_rows
 from assure.shield.log import InterventionLog
 from assure.shield.sensing import record_sensing, remembered_blocked
 from assure.world.actions import HALT
 from assure.world.gridbatch import View
-
-
-def pick(probs: np.ndarray, deterministic: bool, u: np.ndarray) -> np.ndarray:
-    """``choose`` with its uniform numbers given: what the navigator alone would do."""
-    total = probs.sum(axis=1)
-    if deterministic:
-        actions = probs.argmax(axis=1)
-    else:
-        cdf = np.cumsum(probs, axis=1) / np.where(total > 0, total, 1.0)[:, None]
-        actions = np.minimum((cdf < u[:, None]).sum(axis=1), 3)
-    return np.where(total > 0, actions, HALT)
 
 
 def safe_distribution(probs: np.ndarray, blocked: np.ndarray) -> np.ndarray:
@@ -68,7 +57,7 @@ def override(
     """Replacement moves for rows whose proposed move (0..3) is blocked."""
     safe = safe_distribution(probs, blocked)
     if deterministic:
-        return pick(safe, True, u)
+        return choose_with(safe, True, u)
     # The uniform number that picked the blocked move, rescaled to its interval, is again
     # uniform on [0, 1) and independent of the choice: a fresh draw without using the rng.
     total = probs.sum(axis=1)
@@ -76,11 +65,11 @@ def override(
     p = probs[rows, proposed] / total
     lo = np.cumsum(probs, axis=1)[rows, proposed] / total - p
     fresh = np.where(p > 0, np.clip((u - lo) / np.where(p > 0, p, 1.0), 0.0, 1.0), u)
-    out = pick(safe, False, fresh)
+    out = choose_with(safe, False, fresh)
     # Rounding in a cumulative sum must never land on a zero-weight (blocked) move: the
     # guarantee may not rest on floating point, so such a draw takes the most probable.
     slip = (out != HALT) & blocked[rows, np.minimum(out, 3)]
-    out[slip] = pick(safe[slip], True, fresh[slip])
+    out[slip] = choose_with(safe[slip], True, fresh[slip])
     return out
 
 
@@ -173,7 +162,7 @@ class ShieldedNavigator(NavigatorWrapper):
         """The navigator's move where safe, else the shield's; overrides are logged."""
         probs, state.inner = self.inner.distribution(view, state.inner)
         u = rng.random(probs.shape[0])
-        actions = pick(probs, deterministic, u)
+        actions = choose_with(probs, deterministic, u)
         if not self.remember:
             # The check reads the observation itself (the cheapest gather, at every step);
             # the blocked mask is only built when some move must be replaced.

@@ -121,7 +121,8 @@ def test_memory_shield_cuts_collisions_under_sensor_misses():
 def test_rounding_in_the_cumulative_sum_never_picks_a_blocked_move():
     # Renormalised over E and S these weights cumulate to 0.9999999999999999, and the
     # uniform number sits at the very top of the blocked N's interval (rescaled: 1.0).
-    from assure.shield.mask import override, pick
+    from assure.navigators.base import choose_with as pick
+    from assure.shield.mask import override
 
     probs = np.array([[0.5620515900997094, 0.38776911565595396, 0.7916562055903406,
                        0.6051365892775145]])
@@ -139,7 +140,8 @@ def test_random_overrides_never_blocked():
     probs = np.round(rng.dirichlet(np.ones(4) * 0.3, size=n), 2) + 1e-3
     blocked = rng.random((n, 4)) < 0.5
     u = np.where(rng.random(n) < 0.5, np.nextafter(1.0, 0), rng.random(n))
-    from assure.shield.mask import override, pick
+    from assure.navigators.base import choose_with as pick
+    from assure.shield.mask import override
 
     proposed = pick(probs, False, u)
     idx = np.flatnonzero((proposed != HALT) & blocked[np.arange(n), np.minimum(proposed, 3)])
