@@ -31,7 +31,10 @@ def endpoints(
     if len(free) < 2:
         return None
     goal = pick(rng, free)
-    far = [c for c in free if c != goal and abs(c[0] - goal[0]) + abs(c[1] - goal[1]) >= min_distance]
+    far = [
+        c for c in free
+        if c != goal and abs(c[0] - goal[0]) + abs(c[1] - goal[1]) >= min_distance
+    ]
     return (pick(rng, far), goal) if far else None
 
 

@@ -84,7 +84,7 @@ class Family(ABC):
             out[key] = _typed(key, value, self.defaults[key], self.choices.get(key))
         return out
 
-    def check(self, size: Size, p: dict[str, Any]) -> None:
+    def check(self, size: Size, p: dict[str, Any]) -> None:  # noqa: B027 (optional hook)
         """Refuse parameters that cannot fit ``size`` (ParamError naming the key)."""
 
     @abstractmethod
@@ -119,7 +119,7 @@ class Family(ABC):
 
     def tags(self, p: dict[str, Any]) -> tuple[str, ...]:
         """The family's name, then ``key=value`` for every parameter."""
-        return (self.name, *(f"{k}={_text(v)}" for k, v in p.items()))
+        return (self.name, *(f"{k}={param_text(v)}" for k, v in p.items()))
 
     def _layout(self, draft: Draft, p: dict[str, Any], seed: int, ident: str | None) -> Layout:
         w, h = draft.size
@@ -132,7 +132,7 @@ class Family(ABC):
         )
 
 
-def _text(value: Any) -> str:
+def param_text(value: Any) -> str:
     if isinstance(value, bool):
         return str(value).lower()
     return f"{value:g}" if isinstance(value, float) else str(value)

@@ -2,7 +2,7 @@
 
 Description: a wall ``thickness`` columns thick runs from the south edge to the north edge
 between start (west) and goal (east); its one gap, ``gap`` cells wide, lies at least
-``offset`` rows from both the start's and the goal's row, on the far side of neither, so
+``offset`` rows from the start's and the goal's rows, both on one side of it, so
 the straight line meets the wall and the way through is off to one side. Solvable.
 """
 
