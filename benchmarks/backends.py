@@ -15,10 +15,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from assure.campaign.backends import get_backend
+from assure.backends import get_backend
 from assure.campaign.config import load_campaign
 from assure.campaign.phases import prepare_suites
 from assure.campaign.plan import plan_units
+from assure.campaign.units import execute
 
 
 def evaluate_all(config: Path, quick: bool, backend: str, workers: int) -> tuple[float, list]:
@@ -28,7 +29,7 @@ def evaluate_all(config: Path, quick: bool, backend: str, workers: int) -> tuple
         suites, _ = prepare_suites(cfg, root, Path(tmp), quick)
         units, _ = plan_units(cfg, root, suites, quick)
         t0 = time.perf_counter()
-        results = {u.key: cols for u, cols in get_backend(backend)(units, workers)}
+        results = {u.key: cols for u, cols in get_backend(backend)(execute, units, workers)}
         elapsed = time.perf_counter() - t0
     return elapsed, [results[u.key]["outcome"].tolist() for u in units]
 

@@ -10,12 +10,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from assure.backends import get_backend
 from assure.campaign import phases
 from assure.campaign.aggregate import collect_runs
-from assure.campaign.backends import get_backend
 from assure.campaign.config import CampaignConfig, load_campaign
 from assure.campaign.plan import FAULT_PREFIX, plan_units
 from assure.campaign.store import ResultStore
+from assure.campaign.units import execute
 from assure.errors import InputError
 from assure.fileio import atomic_write_json
 from assure.safety.evidence import EvidenceSet
@@ -74,7 +75,8 @@ def _run(
     pending = [u for u in units if u.key not in done]
     run_units = get_backend(backend or cfg.backend)
     report = progress or (lambda *_: None)
-    for i, (unit, columns) in enumerate(run_units(pending, workers or cfg.workers), start=1):
+    finished = run_units(execute, pending, workers or cfg.workers)
+    for i, (unit, columns) in enumerate(finished, start=1):
         store.put(unit.key, unit.spec(), columns)
         report("evaluate", i, len(pending))
     rows = collect_runs(units, store, root, tags)

@@ -7,7 +7,7 @@ from assure.evaluation.runner import run_batch
 from assure.navigators.base import choose, uniform_over
 from assure.navigators.heuristic import HeuristicNavigator, RandomWalkNavigator
 from assure.navigators.planner import PlannerNavigator
-from assure.world.actions import E, HALT
+from assure.world.actions import HALT, E
 from assure.world.batch import LayoutBatch
 from assure.world.gridbatch import GridBatch
 from assure.world.layout import Layout

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from assure.world.actions import E, HALT, N, S, W, longest_path, step_penalty
+from assure.world.actions import HALT, E, N, S, W, longest_path, step_penalty
 from assure.world.batch import LayoutBatch
 from assure.world.gridbatch import GridBatch
 from assure.world.layout import Layout
@@ -76,7 +76,8 @@ def test_halt_ends_without_reward():
 
 
 def test_batch_steps_each_episode_independently():
-    lays = [Layout.create([3, 3], [], [0, 0], [2, 0]), Layout.create([3, 3], [[1, 0]], [0, 0], [2, 2])]
+    lays = [Layout.create([3, 3], [], [0, 0], [2, 0]),
+            Layout.create([3, 3], [[1, 0]], [0, 0], [2, 2])]
     world = GridBatch(LayoutBatch.from_layouts(lays))
     world.step(np.array([E, E]))
     assert world.pos.tolist() == [[1, 0], [0, 0]]
