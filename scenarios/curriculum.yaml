@@ -27,16 +27,18 @@ rule:
   compare_windows: 10   # "still rising": mean of the last 10 windows vs the 10 before
   min_rise: 0.01        # ... by more than this
   increment: 0.1        # extension, as a fraction of the lesson's budget (paper: 0.5M after 5M)
-  cap: 2.0              # a lesson runs at most cap x its budget
-  stable_windows: 20    # early end: the last 20 windows ...
-  stable_band: 0.03     # ... all within this of their mean reward,
+  cap: 1.5              # a lesson runs at most cap x its budget
+  stable_windows: 30    # early end: the last 30 windows ...
+  stable_band: 0.02     # ... all within this of their mean reward,
   stable_success: 0.98  # ... mean success rate at least this,
-  min_fraction: 0.5     # ... and at least half the budget spent
+  min_fraction: 0.75    # ... and at least three quarters of the budget spent
 
+# Budgets lean on the later, denser lessons, where the LSTM needs them (the paper: the
+# larger the memory, the longer it takes to settle).
 lessons:
-  - {size: [16, 16], n_obstacles: 1,  steps: 200000,  max_steps: 400}
-  - {size: [16, 16], n_obstacles: 4,  steps: 200000,  max_steps: 400}
-  - {size: [16, 16], n_obstacles: 8,  steps: 300000,  max_steps: 400}
-  - {size: [16, 16], n_obstacles: 16, steps: 500000,  max_steps: 400}
-  - {size: [16, 16], n_obstacles: 32, steps: 1000000, max_steps: 400}
-  - {size: [32, 32], n_obstacles: 32, steps: 1500000, max_steps: 1000}
+  - {size: [16, 16], n_obstacles: 1,  steps: 750000,  max_steps: 400}
+  - {size: [16, 16], n_obstacles: 4,  steps: 750000,  max_steps: 400}
+  - {size: [16, 16], n_obstacles: 8,  steps: 1000000, max_steps: 400}
+  - {size: [16, 16], n_obstacles: 16, steps: 2000000, max_steps: 400}
+  - {size: [16, 16], n_obstacles: 32, steps: 5500000, max_steps: 400}
+  - {size: [32, 32], n_obstacles: 32, steps: 7000000, max_steps: 1000}

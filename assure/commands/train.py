@@ -21,6 +21,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of the model and layout streams")
     p.add_argument("--budget-scale", type=float, default=1.0,
                    help="multiply every lesson budget (below 1 for quick runs)")
+    p.add_argument("--mask-in-loop", action="store_true",
+                   help="mask blocked moves out of the policy in rollouts and updates")
+    p.add_argument("--time-budget", type=float, default=None,
+                   help="wall-clock minutes; each lesson ends by its budget-weighted share")
     p.add_argument("--eval-episodes", type=int, default=200,
                    help="episodes per configuration of the release evaluation (0: none)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -32,13 +36,18 @@ def _options(args: argparse.Namespace) -> Any:
 
     if args.algo == "ppo" and args.memory is not None:
         raise InputError("--memory: only for --algo ppo-lstm")
-    memory = (args.memory or 8) if args.algo == "ppo-lstm" else None
+    default = 8 if args.memory is None else args.memory
+    memory = default if args.algo == "ppo-lstm" else None
     if memory is not None and memory < 1:
         raise InputError(f"--memory {memory}: must be at least 1")
     if args.eval_episodes < 0:
         raise InputError(f"--eval-episodes {args.eval_episodes}: must be zero or more")
+    if args.time_budget is not None and args.time_budget <= 0:
+        raise InputError(f"--time-budget {args.time_budget}: minutes, must be above 0")
     curriculum = load_curriculum(args.curriculum).scaled(args.budget_scale)
-    return TrainOptions(args.algo, curriculum, memory=memory, seed=args.seed)
+    budget_s = None if args.time_budget is None else args.time_budget * 60.0
+    return TrainOptions(args.algo, curriculum, memory=memory, seed=args.seed,
+                        mask_in_loop=args.mask_in_loop, time_budget_s=budget_s)
 
 
 class _Bar:

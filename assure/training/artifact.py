@@ -26,6 +26,8 @@ FORMAT = "assure-policy/1"
 MANIFEST = "manifest.json"
 WEIGHTS = "policy.safetensors"
 _REQUIRED = ("format", "algorithm", "network", "files")
+SIDECARS = frozenset({"release.json"})
+"""Files others add beside a policy and the loader never reads (the release gate's record)."""
 
 
 def save_weights(folder: Path, policy: th.nn.Module) -> None:
@@ -44,8 +46,8 @@ def write_manifest(folder: Path, manifest: dict[str, Any]) -> dict[str, Any]:
 
 
 def _counts(name: str) -> bool:
-    """Files the manifest covers: all but itself and hidden ones (editor/OS droppings)."""
-    return name != MANIFEST and not name.startswith(".")
+    """Files the manifest covers: all but itself, sidecars and hidden ones (OS droppings)."""
+    return name != MANIFEST and name not in SIDECARS and not name.startswith(".")
 
 
 def read_manifest(folder: Path) -> dict[str, Any]:
@@ -117,7 +119,9 @@ def load_policy(folder: str | Path) -> tuple[th.nn.Module, dict[str, Any]]:
         policy.load_state_dict(tensors, strict=True)
     except RuntimeError as exc:
         first = str(exc).splitlines()[0]
-        raise IntegrityError(f"{folder / WEIGHTS}: does not fit the manifest's network ({first})") from None
+        raise IntegrityError(
+            f"{folder / WEIGHTS}: does not fit the manifest's network ({first})"
+        ) from None
     policy.set_training_mode(False)
     return policy, manifest
 

@@ -196,7 +196,9 @@ def load_curriculum(path: str | Path = DEFAULT_CURRICULUM) -> Curriculum:
     return Curriculum(
         lessons=lessons,
         rule=_section(Rule, data.get("rule"), f"{path}: rule"),
-        hyperparameters=_section(Hyperparameters, data.get("hyperparameters"), f"{path}: hyperparameters"),
+        hyperparameters=_section(
+            Hyperparameters, data.get("hyperparameters"), f"{path}: hyperparameters"
+        ),
         network=net,
         source=str(path),
     )

@@ -24,6 +24,7 @@ from assure.training.bptt import WindowedRecurrentPPO
 from assure.training.config import Curriculum, Lesson
 from assure.training.curriculum import END, EXTEND, decide
 from assure.training.log import TrainingLog
+from assure.training.masking import MaskedActorCriticPolicy, MaskedRecurrentActorCriticPolicy
 from assure.training.policy import policy_kwargs
 from assure.world.vecenv import GridVecEnv
 
@@ -42,6 +43,11 @@ class TrainOptions:
     """BPTT window L for ppo-lstm (the paper's LSTM length 8 or 16)."""
     seed: int = 0
     """Seed of the model and (through lesson_seed) of every lesson's layout stream."""
+    mask_in_loop: bool = False
+    """Mask blocked moves out of the distribution in rollouts and updates (a variant)."""
+    time_budget_s: float | None = None
+    """Wall-clock budget: lesson i must end by its budget-weighted share of it (reason
+    "time"), so a run on a loaded machine still finishes when planned."""
 
 
 @dataclass
@@ -64,7 +70,7 @@ def lesson_seed(seed: int, lesson: int) -> int:
 
 
 def build_model(options: TrainOptions, env: GridVecEnv) -> BaseAlgorithm:
-    hp, net = options.curriculum.hyperparameters, options.curriculum.network
+    hp = options.curriculum.hyperparameters
     common = dict(
         learning_rate=hp.learning_rate,
         n_steps=hp.n_steps,
@@ -79,12 +85,14 @@ def build_model(options: TrainOptions, env: GridVecEnv) -> BaseAlgorithm:
         verbose=0,
         policy_kwargs=policy_kwargs(options.algo, network_dict(options)),
     )
+    masked = options.mask_in_loop
     if options.algo == "ppo":
-        return PPO("MlpPolicy", env, **common)
+        return PPO(MaskedActorCriticPolicy if masked else "MlpPolicy", env, **common)
     if options.algo == "ppo-lstm":
         if not options.memory or options.memory < 1:
             raise InputError(f"--memory {options.memory}: ppo-lstm needs a window of 1 or more")
-        return WindowedRecurrentPPO("MlpLstmPolicy", env, memory=options.memory, **common)
+        policy = MaskedRecurrentActorCriticPolicy if masked else "MlpLstmPolicy"
+        return WindowedRecurrentPPO(policy, env, memory=options.memory, **common)
     raise InputError(f"--algo {options.algo!r}: must be ppo or ppo-lstm")
 
 
@@ -123,6 +131,7 @@ class _LessonRun:
         self.target = lesson.steps
         self.ended, self.reason, self.extensions = False, "", 0
         self.progress, self.t0 = progress, t0
+        self.deadline = float("inf")
 
     def after_rollout(self) -> None:
         new_rows = self.log.add(self.env.drain_finished(), self.env.total_steps)
@@ -136,6 +145,8 @@ class _LessonRun:
             self.extensions += verdict.action == EXTEND
             if verdict.action == END:
                 self.ended, self.reason = True, verdict.reason
+        if not self.ended and time.time() > self.deadline:
+            self.ended, self.reason = True, "time"
         if self.progress:
             self.progress(self._status(rows, done))
 
@@ -171,6 +182,14 @@ def _switch_lesson(model: BaseAlgorithm, env: GridVecEnv, lesson: Lesson, seed: 
     model._last_episode_starts = np.ones(env.num_envs, dtype=bool)
 
 
+def _deadline(options: TrainOptions, index: int, t0: float) -> float:
+    """When lesson ``index`` must end: its cumulative, budget-weighted share of the time."""
+    if options.time_budget_s is None:
+        return float("inf")
+    budgets = np.array([ls.steps for ls in options.curriculum.lessons], dtype=float)
+    return t0 + options.time_budget_s * budgets[: index + 1].sum() / budgets.sum()
+
+
 def train(options: TrainOptions, progress: Progress | None = None) -> TrainResult:
     """Run the whole curriculum; returns the trained model, its log and its draws."""
     th.set_num_threads(1)
@@ -187,6 +206,7 @@ def train(options: TrainOptions, progress: Progress | None = None) -> TrainResul
         if i > 0:
             _switch_lesson(model, env, lesson, lesson_seed(options.seed, i))
         run = _LessonRun(i, lesson, env, log, cur, progress, t0)
+        run.deadline = _deadline(options, i, t0)
         log.start_lesson(i, env.total_steps)
         t_lesson = time.time()
         cap = int(round(lesson.steps * cur.rule.cap)) + cur.hyperparameters.n_envs * 2

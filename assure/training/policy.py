@@ -39,7 +39,8 @@ def build_policy(algorithm: str, network: dict[str, Any]) -> ActorCriticPolicy:
     if algorithm not in ALGORITHMS:
         raise InputError(f"algorithm {algorithm!r}: must be one of {', '.join(ALGORITHMS)}")
     cls = RecurrentActorCriticPolicy if algorithm == "ppo-lstm" else ActorCriticPolicy
-    policy = cls(OBSERVATION_SPACE, ACTION_SPACE, lambda _: 0.0, **policy_kwargs(algorithm, network))
+    kwargs = policy_kwargs(algorithm, network)
+    policy = cls(OBSERVATION_SPACE, ACTION_SPACE, lambda _: 0.0, **kwargs)
     policy.set_training_mode(False)
     return policy
 

@@ -9,11 +9,11 @@ from typing import Any
 
 from assure.evaluation.metrics import summarize
 from assure.evaluation.runner import evaluate_config
-from assure.fileio import atomic_write_json, atomic_write_text
+from assure.fileio import atomic_write_json, atomic_write_text, sha256_file
 from assure.navigators.base import Navigator
 from assure.training.artifact import save_weights, write_manifest
 from assure.training.loop import TrainOptions, TrainResult, network_dict
-from assure.training.policy import PolicyNavigator
+from assure.training.policy import PolicyNavigator, build_policy
 from assure.world.sampling import CHUNK
 
 RELEASE_CONFIGS = ((32, 32), (32, 64), (32, 128), (32, 256), (64, 64), (64, 128), (64, 256),
@@ -35,13 +35,24 @@ def versions() -> dict[str, str]:
     return out
 
 
+def _shown(path: str) -> str:
+    """A path relative to the working directory where it lies inside it."""
+    try:
+        return Path(path).resolve().relative_to(Path.cwd()).as_posix()
+    except ValueError:
+        return path
+
+
+def _sha_or_none(path: str) -> str | None:
+    return sha256_file(path) if Path(path).is_file() else None
+
+
 def release_evaluation(navigator: Navigator, episodes: int) -> list[dict[str, Any]]:
     """Sampled-move summaries on the paper's eight configurations (a quick release check)."""
     rows = []
     for size, k in RELEASE_CONFIGS:
         result = evaluate_config(navigator, size, k, episodes, RELEASE_SEED)
-        rows.append({"size": size, "n_obstacles": k, "deterministic": False,
-                     **summarize(result.columns)})
+        rows.append({"size": size, "n_obstacles": k, **summarize(result)})
     return rows
 
 
@@ -57,7 +68,8 @@ def write_artifact(
     folder.mkdir(parents=True, exist_ok=True)
     policy = result.model.policy
     save_weights(folder, policy)
-    atomic_write_json(folder / "training_log.json", result.log.to_json())
+    # Compact: thousands of windows; the CSV beside it is the human-readable copy.
+    atomic_write_json(folder / "training_log.json", result.log.to_json(), indent=None)
     atomic_write_text(folder / "training_log.csv", result.log.to_csv())
     training_set = {
         "sampler": "assure.world.sampling.LayoutStream",
@@ -66,8 +78,11 @@ def write_artifact(
     }
     atomic_write_json(folder / "training_set.json", training_set)
     policy.set_training_mode(False)
+    # Evaluate the plain network as the loader will rebuild it (never the training mask).
+    plain = build_policy(options.algo, network_dict(options))
+    plain.load_state_dict(policy.state_dict())
     evaluation = (
-        release_evaluation(PolicyNavigator(policy, str(folder)), eval_episodes)
+        release_evaluation(PolicyNavigator(plain, str(folder)), eval_episodes)
         if eval_episodes > 0 else []
     )
     hp = options.curriculum.hyperparameters
@@ -75,17 +90,20 @@ def write_artifact(
         "name": folder.name,
         "algorithm": options.algo,
         "memory": options.memory,
+        "mask_in_loop": options.mask_in_loop,
         "network": network_dict(options),
         "observation": {"shape": [6], "meaning": "blocked N,E,S,W then dx,dy to the goal"},
         "actions": ["N", "E", "S", "W"],
         "hyperparameters": dict(vars(hp)),
-        "curriculum_file": options.curriculum.source,
+        "curriculum_file": _shown(options.curriculum.source),
+        "curriculum_sha256": _sha_or_none(options.curriculum.source),
         "rule": dict(vars(options.curriculum.rule)),
         "curriculum": result.lessons,
         "total_steps": int(result.env.total_steps),
         "seeds": {"run": options.seed, "lessons": [d["seed"] for d in training_set["lessons"]]},
         "versions": versions(),
         "training_wall_time_s": round(result.wall_time_s, 1),
+        "time_budget_s": options.time_budget_s,
         "command": command,
         "evaluation": {"seed": RELEASE_SEED, "episodes": eval_episodes, "rows": evaluation},
     }

@@ -1,0 +1,1 @@
+"""Training: PPO and PPO-LSTM (truncated BPTT), the incremental curriculum, policy artifacts."""
