@@ -28,7 +28,22 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--eval-episodes", type=int, default=200,
                    help="episodes per configuration of the release evaluation (0: none)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--seeds", default=None,
+                   help="train several seeds, e.g. 0,1,2: one folder <out>-seed<S> each")
+    p.add_argument("--backend", choices=("local", "ray"), default="local",
+                   help="with --seeds: where the runs go (a process pool or Ray)")
+    p.add_argument("--workers", type=int, default=1, help="with --seeds: runs at once")
     p.set_defaults(run=run)
+
+
+def _seeds(text: str) -> list[int]:
+    try:
+        seeds = [int(part) for part in text.split(",") if part.strip()]
+    except ValueError:
+        raise InputError(f"--seeds {text!r}: give whole numbers separated by commas") from None
+    if not seeds or len(set(seeds)) != len(seeds):
+        raise InputError(f"--seeds {text!r}: give one or more distinct seeds, e.g. 0,1,2")
+    return seeds
 
 
 def _options(args: argparse.Namespace) -> Any:
@@ -72,6 +87,8 @@ class _Bar:
 
 def run(args: argparse.Namespace) -> int:
     options = _options(args)
+    if args.seeds is not None:
+        return _run_seeds(args, options)
     from assure.training.loop import train
     from assure.training.release import write_artifact
 
@@ -81,9 +98,29 @@ def run(args: argparse.Namespace) -> int:
         result = train(options, progress=bar)
     finally:
         bar.close()
-    command = "assure " + " ".join(shlex.quote(a) for a in sys.argv[1:])
-    manifest = write_artifact(args.out, result, options, command, args.eval_episodes)
-    print(f"wrote {args.out}: {manifest['total_steps']} steps in "
+    manifest = write_artifact(args.out, result, options, _command(), args.eval_episodes)
+    _print_manifest(args.out, manifest)
+    return 0
+
+
+def _command() -> str:
+    return "assure " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+
+
+def _run_seeds(args: argparse.Namespace, options: Any) -> int:
+    from assure.training.seeds import train_seeds
+
+    if args.workers < 1:
+        raise InputError(f"--workers {args.workers}: must be at least 1")
+    done = train_seeds(options, _seeds(args.seeds), args.out, _command(), args.eval_episodes,
+                       backend=args.backend, workers=args.workers)
+    for run, manifest in sorted(done, key=lambda pair: pair[0].options.seed):
+        _print_manifest(run.out, manifest)
+    return 0
+
+
+def _print_manifest(out: str, manifest: dict[str, Any]) -> None:
+    print(f"wrote {out}: {manifest['total_steps']} steps in "
           f"{manifest['training_wall_time_s']:.0f} s")
     for lesson in manifest["curriculum"]:
         print(f"  lesson {lesson['lesson']} {lesson['size'][0]}x{lesson['size'][1]}/"
@@ -91,4 +128,3 @@ def run(args: argparse.Namespace) -> int:
     for row in manifest["evaluation"]["rows"]:
         print(f"  eval {row['size']}/{row['n_obstacles']}: {row['successes']}/{row['episodes']} "
               f"success, {row['collisions']} collisions")
-    return 0

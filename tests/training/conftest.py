@@ -34,3 +34,9 @@ def lstm_policy(tmp_path_factory: pytest.TempPathFactory) -> Path:
 @pytest.fixture(scope="session")
 def mlp_policy(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return _train(tmp_path_factory.mktemp("policy") / "ppo", "ppo", None)
+
+
+@pytest.fixture
+def tiny_curriculum() -> Curriculum:
+    """The curriculum the session's tiny policies were trained with."""
+    return TINY
