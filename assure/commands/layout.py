@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from assure.errors import InputError
-from assure.world.render import draw
+from assure.world.render import draw_layout
 from assure.world.suite import load_suite
 
 
@@ -39,5 +39,5 @@ def _show(args: argparse.Namespace) -> int:
     for lay in layouts:
         tags = f" [{', '.join(lay.tags)}]" if lay.tags else ""
         print(f"{lay.label}: {lay.size[0]}x{lay.size[1]}, {len(lay.obstacles)} obstacles{tags}")
-        print(draw(lay.blocked_grid(), lay.start, lay.goal))
+        print(draw_layout(lay))
     return 0

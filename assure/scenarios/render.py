@@ -8,23 +8,12 @@ from pathlib import Path
 
 from assure.fileio import atomic_write_bytes
 from assure.world.layout import Layout
+from assure.world.render import draw_layout
 
 
 def render_text(layout: Layout) -> str:
     """Rows from north to south: ``#`` obstacle, ``S`` start, ``G`` goal, ``.`` free."""
-    w, h = layout.size
-    grid = layout.blocked_grid()
-    rows = []
-    for y in range(h - 1, -1, -1):
-        row = []
-        for x in range(w):
-            cell = (x, y)
-            row.append(
-                "S" if cell == layout.start else "G" if cell == layout.goal
-                else "#" if grid[x, y] else "."
-            )
-        rows.append("".join(row))
-    return "\n".join(rows) + "\n"
+    return draw_layout(layout, border=False)
 
 
 def picture_png(layout: Layout, title: str | None = None, cell_px: int = 16) -> bytes:

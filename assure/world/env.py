@@ -19,6 +19,7 @@ from assure.world.actions import ACTION_NAMES, DEFAULT_MAX_STEPS, OUTCOME_NAMES,
 from assure.world.batch import LayoutBatch
 from assure.world.gridbatch import GridBatch
 from assure.world.layout import Layout
+from assure.world.render import draw
 from assure.world.sampling import LayoutStream, SamplerSpec, check_config
 
 ENV_ID = "assure/DroneGrid-v0"
@@ -145,16 +146,8 @@ class DroneGridEnv(gym.Env):
         """Text map, north at the top: ``#`` obstacle, ``D`` drone, ``G`` goal."""
         if self.render_mode != "ansi" or self._world is None:
             return None
-        return render_text(self._world.blocked[0], self._world.pos[0], self._world.goal[0])
-
-
-def render_text(blocked: np.ndarray, pos: np.ndarray, goal: np.ndarray) -> str:
-    """A (W, H) obstacle grid as text rows, y = H - 1 first."""
-    chars = np.where(blocked.T[::-1], "#", ".").astype("<U1")
-    h = blocked.shape[1]
-    chars[h - 1 - goal[1], goal[0]] = "G"
-    chars[h - 1 - pos[1], pos[0]] = "D"
-    return "\n".join("".join(row) for row in chars) + "\n"
+        world = self._world
+        return draw(world.blocked[0], None, world.goal[0], world.pos[0], border=False)
 
 
 def register_envs() -> None:
@@ -165,4 +158,4 @@ def register_envs() -> None:
 
 register_envs()
 
-__all__ = ["ACTION_NAMES", "DroneGridEnv", "ENV_ID", "register_envs", "render_text"]
+__all__ = ["ACTION_NAMES", "DroneGridEnv", "ENV_ID", "register_envs"]
