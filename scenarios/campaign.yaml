@@ -16,6 +16,7 @@ navigators:
   - {name: policies/ppo, shields: ["off", mask], optional: true}
   - {name: policies/ppo-lstm-8, shields: ["off", mask, mask+rta], optional: true}
   - {name: policies/ppo-lstm-16, shields: ["off", mask], optional: true}
+  - {name: policies/ppo-lstm-8-masked, shields: ["off", mask], optional: true}   # mask-in-loop variant
 
 paper:                    # the paper's eight configurations (Tables 1 and 2)
   episodes: 2000

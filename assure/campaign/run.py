@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -98,9 +97,3 @@ def _run(
 def _fingerprint(cfg: CampaignConfig, quick: bool) -> str:
     text = json.dumps({"config": cfg.model_dump(mode="json"), "quick": quick}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()
-
-
-def stderr_progress(phase: str, i: int, n: int) -> None:
-    """A one-line progress counter on stderr (a terminal redraws it in place)."""
-    end = "\n" if i == n else ""
-    print(f"\r{phase}: {i}/{n} work units", end=end, file=sys.stderr, flush=True)

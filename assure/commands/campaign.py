@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from assure.campaign.run import run_campaign, stderr_progress
+from assure.campaign.run import run_campaign
 from assure.campaign.tables import format_tables
 
 DEFAULT_CONFIG = "scenarios/campaign.yaml"
@@ -21,10 +21,27 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(run=run)
 
 
+class _Bars:
+    """One tqdm bar per phase, on stderr, only on a terminal."""
+
+    def __init__(self) -> None:
+        self.bars: dict[str, object] = {}
+
+    def __call__(self, phase: str, done: int, total: int) -> None:
+        from tqdm import tqdm
+
+        bar = self.bars.get(phase)
+        if bar is None:
+            bar = self.bars[phase] = tqdm(total=total, desc=phase, unit="unit",
+                                          disable=not sys.stderr.isatty())
+        bar.update(done - bar.n)
+        if done == total:
+            bar.close()
+
+
 def run(args: argparse.Namespace) -> int:
-    progress = stderr_progress if sys.stderr.isatty() else None
     outcome = run_campaign(args.config, quick=args.quick, out=args.out,
-                           backend=args.backend, workers=args.workers, progress=progress)
+                           backend=args.backend, workers=args.workers, progress=_Bars())
     print(format_tables(outcome.results["runs"]))
     for note in outcome.notes:
         print(f"note: {note}")
