@@ -24,6 +24,13 @@ paper:                    # the paper's eight configurations (Tables 1 and 2)
 
 suites:                   # evaluated by every navigator under each of its shield modes
   - {name: edge-cases, generate: scenarios/edge-cases.yaml}
+  # Regression suites: minimal counterexamples found for the shipped policies by
+  #   assure falsify --navigator policies/ppo --size 16 --budget 30 --seed 1 --stop-after 20 \
+  #     --out scenarios/counterexamples-ppo.json
+  #   assure falsify --navigator policies/ppo-lstm-8 --size 16 --budget 40 --seed 1 --stop-after 20 \
+  #     --out scenarios/counterexamples-ppo-lstm-8.json
+  - {name: counterexamples-ppo, file: scenarios/counterexamples-ppo.json}
+  - {name: counterexamples-ppo-lstm-8, file: scenarios/counterexamples-ppo-lstm-8.json}
 
 coverage_suite: scenarios/edge-cases.yaml   # the bins the edge-case suite must cover
 
