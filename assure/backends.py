@@ -8,6 +8,7 @@ yields (item, result) pairs as the tasks finish.
 from __future__ import annotations
 
 import multiprocessing
+import os
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Any, TypeVar
@@ -52,7 +53,8 @@ def run_ray(
     """Ray tasks (``pip install 'assure[ray]'``).
 
     Uses the Ray instance already initialised in this process (``ray.init(address=...)``
-    for an existing cluster), else starts a local one with ``workers`` CPUs.
+    for an existing cluster), else joins the cluster at RAY_ADDRESS if that is set, else
+    starts a local instance with ``workers`` CPUs.
     """
     try:
         import ray
@@ -61,7 +63,9 @@ def run_ray(
             "backend 'ray': Ray is not installed; pip install 'assure[ray]' or use backend local"
         ) from None
     started = not ray.is_initialized()
-    if started:
+    if started and os.environ.get("RAY_ADDRESS"):
+        ray.init(log_to_driver=False)  # a cluster's size is its own, not ours to set
+    elif started:
         ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
     try:
         remote = ray.remote(num_cpus=1)(_call)

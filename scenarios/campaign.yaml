@@ -42,7 +42,8 @@ distinctness_train:       # training sets the test layouts must be distinct from
 faults:                   # where the shield's guarantee ends (paper Sect. 6.2.1)
   navigators: [policies/ppo-lstm-8, heuristic]
   shields: ["off", mask]
-  settings: [sensor-miss=0.01, sensor-miss=0.05, sensor-miss=0.1, wind=0.05, wind=0.1, wind=0.2]
+  settings: [sensor-miss=0.01, sensor-miss=0.05, sensor-miss=0.1, wind=0.05, wind=0.1, wind=0.2,
+             gps-noise=1]
   size: 32
   obstacles: 128
   episodes: 500

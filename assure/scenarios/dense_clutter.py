@@ -55,12 +55,19 @@ class DenseClutter(Family):
             n_cells(size, d) + 2 <= w * h, "density",
             f"{d:g}: leaves no two free cells for start and goal on a {w}x{h} grid",
         )
-        need(
-            0 <= p["min_distance"] <= w + h - 2, "min_distance",
-            f"{p['min_distance']}: must be between 0 and {w + h - 2} on a {w}x{h} grid",
-        )
+        check_min_distance(size, p)
 
     def build(self, size: Size, p: dict[str, Any], rng: np.random.Generator) -> Draft | None:
         cells = scatter(rng, size, n_cells(size, p["density"]), set())
         ends = endpoints(rng, size, cells, p["min_distance"])
         return None if ends is None else Draft(size, frozenset(cells), *ends)
+
+
+def check_min_distance(size: Size, p: dict[str, Any]) -> None:
+    """``min_distance`` fits the grid."""
+    w, h = size
+    need(
+        0 <= p["min_distance"] <= w + h - 2, "min_distance",
+        f"{p['min_distance']}: must be between 0 and {w + h - 2} on a {w}x{h} grid",
+    )
+
