@@ -25,7 +25,7 @@ import numpy as np
 
 from assure.errors import InputError
 from assure.world.actions import HALT
-from assure.world.gridbatch import View
+from assure.world.gridbatch import View, goal_direction
 
 
 @dataclass(frozen=True)
@@ -61,8 +61,7 @@ class GPSNoise:
         pos[:, 0] = np.clip(pos[:, 0], 0, w - 1)
         pos[:, 1] = np.clip(pos[:, 1], 0, h - 1)
         obs = view.obs.copy()
-        delta = (view.goal - pos).astype(np.float32)
-        obs[:, 4:] = delta / np.maximum(np.abs(delta).max(axis=1, keepdims=True), 1.0)
+        obs[:, 4:] = goal_direction(pos, view.goal)
         return dataclasses.replace(view, obs=obs, position=pos)
 
     def perturb_actions(

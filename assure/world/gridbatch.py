@@ -55,10 +55,14 @@ def observe(padded: np.ndarray, pos: np.ndarray, goal: np.ndarray) -> np.ndarray
     nb = pos[:, None, :] + MOVES[None, :, :] + 1
     obs = np.empty((pos.shape[0], 6), dtype=np.float32)
     obs[:, :4] = padded[rows, nb[..., 0], nb[..., 1]]
-    delta = (goal - pos).astype(np.float32)
-    scale = np.maximum(np.abs(delta).max(axis=1, keepdims=True), 1.0)
-    obs[:, 4:] = delta / scale
+    obs[:, 4:] = goal_direction(pos, goal)
     return obs
+
+
+def goal_direction(pos: np.ndarray, goal: np.ndarray) -> np.ndarray:
+    """The observation's ``dx, dy``: the offset to the goal over ``max(|dx|, |dy|)``."""
+    delta = (goal - pos).astype(np.float32)
+    return delta / np.maximum(np.abs(delta).max(axis=1, keepdims=True), 1.0)
 
 
 class GridBatch:
