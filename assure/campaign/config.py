@@ -9,6 +9,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from assure.errors import InputError
+from assure.fileio import read_input_text
 
 ShieldMode = Literal["off", "mask", "mask+rta"]
 
@@ -117,10 +118,9 @@ class CampaignConfig(_Strict):
 def load_campaign(path: str | Path) -> CampaignConfig:
     """Read and validate a campaign YAML; errors name the file and the key."""
     path = Path(path)
+    text = read_input_text(path, "campaign file (see scenarios/campaign.yaml)")
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError(f"{path}: no such campaign file (see scenarios/campaign.yaml)") from None
+        data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = f" at line {mark.line + 1}" if mark else ""

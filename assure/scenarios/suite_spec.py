@@ -28,6 +28,7 @@ from typing import Any
 import yaml
 
 from assure.errors import InputError
+from assure.fileio import read_input_text
 from assure.scenarios.family import ParamError
 from assure.scenarios.features import FEATURE_NAMES
 from assure.scenarios.registry import FAMILIES, get_family
@@ -121,12 +122,7 @@ class _Err:
 
 
 def _read_yaml(path: Path) -> Any:
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read ({exc})") from None
+    text = read_input_text(path)
     try:
         return yaml.safe_load(text)
     except yaml.YAMLError as exc:

@@ -28,8 +28,20 @@ from assure.world.actions import HALT
 from assure.world.gridbatch import View, goal_direction
 
 
+class _Fault:
+    """Defaults for a fault model that changes only the view or only the actions."""
+
+    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+        return view
+
+    def perturb_actions(
+        self, actions: np.ndarray, view: View, rng: np.random.Generator
+    ) -> np.ndarray:
+        return actions
+
+
 @dataclass(frozen=True)
-class SensorMiss:
+class SensorMiss(_Fault):
     """Obstacle-sensor false negatives."""
 
     p: float
@@ -41,14 +53,9 @@ class SensorMiss:
         obs[:, :4] = np.where(miss, 0.0, obs[:, :4])
         return dataclasses.replace(view, obs=obs)
 
-    def perturb_actions(
-        self, actions: np.ndarray, view: View, rng: np.random.Generator
-    ) -> np.ndarray:
-        return actions
-
 
 @dataclass(frozen=True)
-class GPSNoise:
+class GPSNoise(_Fault):
     """Gaussian GPS position noise."""
 
     sigma: float
@@ -64,21 +71,13 @@ class GPSNoise:
         obs[:, 4:] = goal_direction(pos, view.goal)
         return dataclasses.replace(view, obs=obs, position=pos)
 
-    def perturb_actions(
-        self, actions: np.ndarray, view: View, rng: np.random.Generator
-    ) -> np.ndarray:
-        return actions
-
 
 @dataclass(frozen=True)
-class Wind:
+class Wind(_Fault):
     """Gusts that push a move sideways."""
 
     q: float
     """Probability that an executed move is displaced to a side direction."""
-
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
-        return view
 
     def perturb_actions(
         self, actions: np.ndarray, view: View, rng: np.random.Generator

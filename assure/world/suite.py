@@ -8,19 +8,14 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from assure.errors import LayoutError
-from assure.fileio import atomic_write_text
+from assure.fileio import atomic_write_text, read_input_text
 from assure.world.layout import Layout
 
 
 def load_suite(path: str | os.PathLike[str]) -> list[Layout]:
     """Read and validate every layout of a suite file; errors name the file and layout."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise LayoutError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise LayoutError(f"{path}: cannot read ({exc})") from None
+    text = read_input_text(path)
     if path.suffix == ".jsonl":
         return _parse_lines(path, text)
     try:
