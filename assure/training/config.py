@@ -88,6 +88,11 @@ class Lesson:
     """Episode step limit during the lesson."""
     families: FamilyMix | None = None
     """Scenario-family layouts mixed into the lesson's random ones (None: random only)."""
+    learning_rate: float | None = None
+    """Adam step size during this lesson (None: the curriculum's), e.g. a lower rate for a
+    closing lesson, as ML-Agents' linear schedule lowers it towards the end of a run."""
+    ent_coef: float | None = None
+    """Entropy bonus during this lesson (None: the curriculum's)."""
 
 
 @dataclass(frozen=True)
@@ -171,7 +176,8 @@ def _lesson(data: Any, where: str) -> Lesson:
     size = data["size"]
     if not (isinstance(size, list) and len(size) == 2 and all(isinstance(s, int) for s in size)):
         raise InputError(f"{where}.size: must be [width, height]")
-    unknown = set(data) - {"size", "n_obstacles", "steps", "max_steps", "families"}
+    unknown = set(data) - {"size", "n_obstacles", "steps", "max_steps", "families",
+                           "learning_rate", "ent_coef"}
     if unknown:
         raise InputError(f"{where}: unknown key {sorted(unknown)[0]!r}")
     lesson = Lesson(
@@ -180,6 +186,8 @@ def _lesson(data: Any, where: str) -> Lesson:
         steps=_coerce(data["steps"], int, f"{where}.steps"),
         max_steps=_coerce(data.get("max_steps", 1000), int, f"{where}.max_steps"),
         families=_families(data.get("families"), (size[0], size[1]), f"{where}.families"),
+        learning_rate=_override(data, "learning_rate", where, low_open=True),
+        ent_coef=_override(data, "ent_coef", where, low_open=False),
     )
     try:
         check_config(lesson.size, lesson.n_obstacles)
@@ -188,6 +196,17 @@ def _lesson(data: Any, where: str) -> Lesson:
     if lesson.steps < 1 or lesson.max_steps < 1:
         raise InputError(f"{where}: steps and max_steps must be at least 1")
     return lesson
+
+
+def _override(data: dict[str, Any], key: str, where: str, low_open: bool) -> float | None:
+    """A lesson's own learning_rate (in (0, 1)) or ent_coef (in [0, 1)); None if not given."""
+    if data.get(key) is None:
+        return None
+    value = _coerce(data[key], float, f"{where}.{key}")
+    if not ((value > 0 if low_open else value >= 0) and value < 1):
+        bounds = "(0, 1)" if low_open else "[0, 1)"
+        raise InputError(f"{where}.{key}: {value}: must be in {bounds}")
+    return value
 
 
 def _families(data: Any, size: tuple[int, int], where: str) -> FamilyMix | None:

@@ -281,6 +281,7 @@ def train(
             log.start_lesson(i, env.total_steps)
         if saver is not None:
             saver.attach(model, env, log, run, summaries, t0, t_lesson)
+        _lesson_settings(model, lesson, cur)
         cap = int(round(lesson.steps * cur.rule.cap)) + cur.hyperparameters.n_envs * 2
         left = max(cap - (env.total_steps - run.start), cur.hyperparameters.n_envs)
         fresh = i == 0 and resume is None
@@ -292,6 +293,16 @@ def train(
         if saver is not None:
             saver.save_boundary(i + 1)
     return TrainResult(model, log, env, time.time() - t0, summaries)
+
+
+def _lesson_settings(model: BaseAlgorithm, lesson: Lesson, cur: Curriculum) -> None:
+    """The lesson's own learning rate and entropy bonus, or the curriculum's."""
+    hp = cur.hyperparameters
+    lr = hp.learning_rate if lesson.learning_rate is None else lesson.learning_rate
+    if lr != model.learning_rate:
+        model.learning_rate = lr
+        model._setup_lr_schedule()  # SB3 reads the rate through this schedule each update
+    model.ent_coef = hp.ent_coef if lesson.ent_coef is None else lesson.ent_coef
 
 
 def _build_env(options: TrainOptions, lesson: int, resume: Checkpoint | None) -> GridVecEnv:

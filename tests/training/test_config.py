@@ -52,3 +52,22 @@ def test_bad_curriculum_files_name_the_field(tmp_path: Path, text: str, field: s
 def test_missing_file_is_an_input_error(tmp_path: Path) -> None:
     with pytest.raises(InputError, match="no such curriculum"):
         load_curriculum(tmp_path / "nope.yaml")
+
+
+@pytest.mark.parametrize("extra,field", [
+    ("learning_rate: 0", "learning_rate"), ("learning_rate: 1.5", "learning_rate"),
+    ("ent_coef: -0.1", "ent_coef"), ("ent_coef: high", "ent_coef"),
+])
+def test_bad_lesson_overrides_are_refused(tmp_path: Path, extra: str, field: str) -> None:
+    path = tmp_path / "c.yaml"
+    path.write_text(f"lessons: [{{size: [8, 8], n_obstacles: 1, steps: 10, {extra}}}]")
+    with pytest.raises(InputError, match=f"lessons\\[0\\].{field}"):
+        load_curriculum(path)
+
+
+def test_polish_curriculum_lowers_rate_and_entropy_only_in_its_closing_lesson() -> None:
+    cur = load_curriculum(Path(DEFAULT_CURRICULUM).parent / "curriculum-polish.yaml")
+    *body, last = cur.lessons
+    assert all(ls.learning_rate is None and ls.ent_coef is None for ls in body)
+    assert last.learning_rate < cur.hyperparameters.learning_rate
+    assert last.ent_coef < cur.hyperparameters.ent_coef

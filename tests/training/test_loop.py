@@ -36,3 +36,22 @@ def test_unknown_algorithm_and_missing_memory_are_refused() -> None:
         build_model(TrainOptions("dqn", CUR), env)
     with pytest.raises(InputError, match="--memory"):
         build_model(TrainOptions("ppo-lstm", CUR, memory=None), env)
+
+
+def _final_rates(lessons: tuple[Lesson, ...]) -> tuple[float, float]:
+    from assure.training.config import Hyperparameters, Network, Rule
+    from assure.training.loop import train
+
+    cur = Curriculum(
+        lessons=lessons, rule=Rule(window_steps=64, compare_windows=2, cap=1.0),
+        hyperparameters=Hyperparameters(n_envs=4, n_steps=16, batch_size=32, n_epochs=1),
+        network=Network(net_arch=(8,)), source="tests")
+    model = train(TrainOptions("ppo", cur, seed=0)).model
+    return model.policy.optimizer.param_groups[0]["lr"], model.ent_coef
+
+
+def test_a_lesson_sets_its_own_rate_and_entropy_and_the_next_restores_them() -> None:
+    plain = Lesson((6, 6), 1, 64, max_steps=30)
+    polish = Lesson((6, 6), 2, 64, max_steps=30, learning_rate=1e-5, ent_coef=0.0)
+    assert _final_rates((plain, polish)) == (1e-5, 0.0)
+    assert _final_rates((polish, plain)) == (3e-4, 2.5e-3)
