@@ -24,12 +24,12 @@ from training_quality import CAMPAIGN, campaign_rows, paper_best  # noqa: E402
 
 from assure.campaign.config import load_campaign  # noqa: E402
 from assure.training.spread import column_spread  # noqa: E402
+from assure.training.spread import rank_key as seed_rank  # noqa: E402
 
 
 def rank_key(rows: list[dict]) -> tuple[int, int, int]:
-    best = paper_best()
-    met = sum(r["successes"] >= b for r, b in zip(rows, best, strict=True))
-    return (met, -sum(r["collisions"] for r in rows), sum(r["successes"] for r in rows))
+    return seed_rank([r["successes"] for r in rows], [r["collisions"] for r in rows],
+                     paper_best())
 
 
 def _interval(col: dict) -> str:

@@ -95,6 +95,9 @@ class NavigatorEntry(_Strict):
     shields: list[ShieldField] = [ShieldMode()]
     optional: bool = False
     """Skip (with a note) instead of failing when a policy folder is missing."""
+    seed_of: str | None = None
+    """Another training seed of the named policy navigator: run on the paper configurations
+    only, and summarised with it in the report's seed spread (not in Tables 1 and 2)."""
 
 
 class CandidateEntry(_Strict):
@@ -242,11 +245,22 @@ class CampaignConfig(_Strict):
             _unique(entry.shields, f"navigator {entry.name!r}: shield")
         _unique([s.name for s in self.suites], "suite name")
         named = {n.name for n in self.navigators}
+        _check_seeds(self.navigators)
         for name in self.faults.navigators if self.faults else []:
             if name not in named:
                 raise ValueError(f"faults.navigators: {name!r} is not one of the campaign's "
                                  f"navigators ({', '.join(sorted(named))}); add it there")
         return self
+
+
+def _check_seeds(navigators: list[NavigatorEntry]) -> None:
+    """``seed_of`` names a policy navigator of the campaign that is not itself a seed."""
+    seeds = {n.name: n.seed_of for n in navigators if n.seed_of is not None}
+    named = {n.name for n in navigators}
+    for name, of in seeds.items():
+        if of not in named or of in seeds:
+            raise ValueError(f"navigators: {name!r}: seed_of {of!r} must name another "
+                             "navigator of the campaign (a policy folder, not itself a seed)")
 
 
 def load_campaign(path: str | Path) -> CampaignConfig:

@@ -116,6 +116,7 @@ def plan_units(
     """Every unit of the evaluation phases, in a fixed order."""
     navigators, notes = available_navigators(cfg, root)
     configs, episodes = paper_configs(cfg, quick)
+    seeds = {e.name for e in cfg.navigators if e.seed_of is not None}
     units: list[Unit] = []
     for name, shields in navigators:
         for shield in shields:
@@ -126,7 +127,7 @@ def plan_units(
                 src = random_source(size, k, paper_seed(cfg.seed, size, k), episodes)
                 run = {**base, "suite": f"paper-{size}-{k}", "source": src, "kind": "paper"}
                 units += split(run, episodes, cfg.chunk)
-            for suite in suites:
+            for suite in [] if name in seeds else suites:  # a seed: paper configurations only
                 src = file_source(str(suite.path), suite.sha256)
                 units += split({**base, "suite": suite.name, "source": src},
                                suite.n_layouts, cfg.chunk)

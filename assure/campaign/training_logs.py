@@ -14,16 +14,36 @@ LOG_JSON, LOG_CSV = "training_log.json", "training_log.csv"
 
 
 def training_logs(ctx: CampaignContext) -> list[dict[str, Any]]:
-    """Manifest and training log of each policy navigator that has them."""
-    out = []
+    """Manifest and training log of each policy navigator that has them; a navigator that
+    is another seed of one (``seed_of``) is listed under that one's ``seeds``."""
+    out: dict[str, dict[str, Any]] = {}
+    seeds: dict[str, list[dict[str, Any]]] = {}
     for entry in ctx.cfg.navigators:
-        folder = ctx.root / entry.name
-        manifest = folder / "manifest.json"
-        if not manifest.is_file():
+        data = _manifest(ctx.root / entry.name)
+        if data is None:
             continue
-        data = json.loads(manifest.read_text(encoding="utf-8"))
-        out.append({"policy": entry.name, "manifest": data, "log": _read_log(folder)})
-    return out
+        if entry.seed_of is not None:
+            seeds.setdefault(entry.seed_of, []).append(
+                {"policy": entry.name, "seed": _run_seed(data)})
+            continue
+        out[entry.name] = {"policy": entry.name, "manifest": data, "seed": _run_seed(data),
+                           "log": _read_log(ctx.root / entry.name)}
+    for name, listed in seeds.items():
+        if name in out:
+            out[name]["seeds"] = listed
+    return list(out.values())
+
+
+def _manifest(folder: Path) -> dict[str, Any] | None:
+    manifest = folder / "manifest.json"
+    if not manifest.is_file():
+        return None
+    return json.loads(manifest.read_text(encoding="utf-8"))
+
+
+def _run_seed(manifest: dict[str, Any]) -> int | None:
+    seeds = manifest.get("seeds")
+    return seeds.get("run") if isinstance(seeds, dict) else None
 
 
 def _read_log(folder: Path) -> list[dict[str, Any]]:

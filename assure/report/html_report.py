@@ -10,7 +10,7 @@ from typing import Any
 import jinja2
 
 from assure.fileio import PACKAGE_INPUT, atomic_write_text
-from assure.report import coverage_view, plots, release_diff, tables
+from assure.report import coverage_view, plots, release_diff, seed_view, tables
 from assure.report.claims import claim_sentence
 from assure.report.drawings import argument_svg
 from assure.report.safety_view import anchor, ffa_view, requirement_rows, trace_matrix
@@ -66,6 +66,7 @@ def build_context(
         "paper": tables.paper_comparison(results),
         "boxplots": plots.length_boxplots(_lengths(results)),
         "training": _training(results),
+        "seed_spreads": seed_view.seed_spreads(results),
         "shield": {"columns": tables.SHIELD_KEYS, "rows": tables.shield_rows(results)},
         "faults": {"svg": plots.fault_curves(tables.fault_curves(results)),
                    "rows": tables.fault_rows(results)},
@@ -106,7 +107,9 @@ def _overall(rows: list[dict[str, Any]]) -> str:
 def _lengths(results: dict[str, Any]) -> dict[str, dict[str, list[int]]]:
     """Episode lengths per suite (paper configurations first), per navigator and shield."""
     out: dict[str, dict[str, list[int]]] = {}
-    runs = [r for r in results.get("runs") or [] if isinstance(r.get("lengths"), list)]
+    seeds = tables.seed_names(results)
+    runs = [r for r in results.get("runs") or [] if isinstance(r.get("lengths"), list)
+            and run_key(r, "navigator") not in seeds]
     for run in sorted(runs, key=lambda r: (tables.paper_config(r) is None,
                                            _suite_order(run_key(r, "suite")))):
         config = tables.paper_config(run)

@@ -30,10 +30,19 @@ def nav_label(run: dict[str, Any]) -> str:
     return f"{name} ({', '.join(extra)})"
 
 
+def seed_names(results: dict[str, Any]) -> set[str]:
+    """Navigators that are other training seeds of a shipped policy (the training section's
+    seed spread shows them; Tables 1 and 2 show the shipped policies)."""
+    return {s["policy"] for t in results.get("training") or [] if isinstance(t, dict)
+            for s in t.get("seeds") or []}
+
+
 def paper_comparison(results: dict[str, Any]) -> dict[str, Any]:
     """Tables 1 and 2: the paper's rows, then ours, one column per configuration."""
     paper = paper_tables()
-    ours = [r for r in results.get("runs") or [] if paper_config(r) is not None]
+    seeds = seed_names(results)  # other training seeds: the training section's spread
+    ours = [r for r in results.get("runs") or [] if paper_config(r) is not None
+            and run_key(r, "navigator") not in seeds]
     configs = list(paper["configurations"])
     configs += sorted({paper_config(r) for r in ours} - set(configs), key=_config_key)
     return {

@@ -38,3 +38,11 @@ def column_spread(runs: Sequence[Sequence[float]]) -> list[dict[str, Any]]:
     if not runs or len({len(r) for r in runs}) != 1:
         raise ValueError("every seed needs a figure in every column")
     return [spread([r[c] for r in runs]) for c in range(len(runs[0]))]
+
+
+def rank_key(successes: Sequence[int], collisions: Sequence[int],
+             floor: Sequence[int]) -> tuple[int, int, int]:
+    """How seeds are ranked to choose the one to ship (higher is better): columns at or above
+    ``floor`` (the paper's best), then fewest collisions, then most successes in all."""
+    met = sum(s >= b for s, b in zip(successes, floor, strict=True))
+    return met, -sum(collisions), sum(successes)

@@ -76,7 +76,10 @@ def test_an_edited_config_re_runs_only_what_it_changed(tmp_path):
 @pytest.mark.parametrize(
     ("over", "needle"),
     [({"navigators": []}, "key 'navigators'"), ({"chunk": 0}, "key 'chunk'"),
-     ({"colour": 1}, "key 'colour'"), ({"navigators": [{"name": "policies/none"}]}, "optional")],
+     ({"colour": 1}, "key 'colour'"), ({"navigators": [{"name": "policies/none"}]}, "optional"),
+     ({"navigators": [{"name": "heuristic", "seed_of": "policies/p"}]}, "seed_of"),
+     ({"navigators": [{"name": "planner"}, {"name": "heuristic", "seed_of": "heuristic"}]},
+      "seed_of")],
 )
 def test_bad_config_is_refused_with_the_key(tmp_path, over, needle):
     with pytest.raises(InputError, match=needle):
