@@ -33,9 +33,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--deterministic", action="store_true", help="most probable move, no sampling")
     p.add_argument("--shield", default="off",
                    help="runtime shield: off or +-joined parts of mask, memory, confirm, risk, "
-                        "rta (e.g. mask+memory+rta)")
+                        "route, rta (e.g. mask+memory+route+rta)")
     p.add_argument("--assume", default=None,
-                   help="risk part's disturbance model (default wind=0.05,sensor-miss=0.01)")
+                   help="risk and route parts' disturbance model (default "
+                        "wind=0.05,sensor-miss=0.01)")
     p.add_argument("--risk-delta", type=float, default=None,
                    help="risk part's highest one-step collision probability (default 0.06)")
     p.add_argument("--risk-fallback", choices=["least-risky", "halt"], default=None,
@@ -83,8 +84,10 @@ def run(args: argparse.Namespace) -> int:
             navigator, args.size, args.obstacles, args.episodes, args.seed, **kw
         )
     summary = summarize(result)
-    if risk is not None:
+    if ShieldMode.parse(args.shield).has("risk"):
         summary.update(risk_summary(result, risk))
+    elif risk is not None:  # route alone: it prices the model, it has no delta or bound
+        summary.update(risk_assume=risk.assumption)
     summary.update(navigator=args.navigator, shield=args.shield, faults=faults, seed=args.seed,
                    max_steps=args.max_steps, suite=args.suite, size=args.size,
                    n_obstacles=args.obstacles)

@@ -23,18 +23,26 @@ def build_navigator(
 def build_risk(
     shield: str | ShieldMode, assume: str | None, delta: float | None, fallback: str | None
 ) -> RiskOptions | None:
-    """The risk part's options from ``--assume``, ``--risk-delta``, ``--risk-fallback``
-    (None without the risk part; those flags without it are refused)."""
+    """The assumed model and delta of the risk and route parts from ``--assume``,
+    ``--risk-delta``, ``--risk-fallback`` (None without either part). Without the risk
+    part those flags are refused, except ``--assume`` with route (it prices the model but
+    has no delta)."""
     mode = ShieldMode.parse(shield)
     if not mode.has("risk"):
-        given = [f for f, v in (("--assume", assume), ("--risk-delta", delta),
-                                ("--risk-fallback", fallback)) if v is not None]
-        if given:
-            raise InputError(f"{given[0]}: only with a shield that has the risk part "
-                             f"(e.g. --shield {mode if not mode.is_off else 'mask'}+risk)")
-        return None
+        flags = (("--assume", None if mode.has("route") else assume),
+                 ("--risk-delta", delta), ("--risk-fallback", fallback))
+        _refuse_without_risk(mode, flags)
+        if not mode.has("route"):
+            return None
     return parse_assume(assume if assume is not None else DEFAULT_ASSUME,
                         DEFAULT_DELTA if delta is None else delta, fallback or "least-risky")
+
+
+def _refuse_without_risk(mode: ShieldMode, flags: tuple[tuple[str, Any], ...]) -> None:
+    given = [f for f, v in flags if v is not None]
+    if given:
+        raise InputError(f"{given[0]}: only with a shield that has the risk part "
+                         f"(e.g. --shield {mode if not mode.is_off else 'mask'}+risk)")
 
 
 def build_disturbance(spec: str | None) -> tuple[Disturbance | None, dict[str, Any]]:

@@ -32,7 +32,14 @@ import numpy as np
 from assure.navigators.base import Navigator, choose_with, uniform_over
 from assure.shield.base import NavigatorWrapper, WrappedState, active_rows
 from assure.shield.interventions import InterventionLog
-from assure.shield.risk import RiskOptions, risk_of_moves, risky_moves
+from assure.shield.risk import RiskOptions, risk_of_moves, risky_moves, side_risk
+from assure.shield.route import (
+    RouteMap,
+    RouteOptions,
+    least_risky_progress,
+    progress_moves,
+    step_costs,
+)
 from assure.shield.sensing import (
     at_neighbours,
     record_free_readings,
@@ -100,7 +107,9 @@ class ShieldState:
     known: np.ndarray | None
     """Obstacles sensed so far (B, W, H), when the shield remembers or weighs risk."""
     risk: RiskMap | None = None
-    """What the risk part knows of free cells, when it is on."""
+    """What the risk and route parts know of free cells, when either is on."""
+    route: RouteMap | None = None
+    """The route part's fields, when it is on."""
 
 
 @dataclass
@@ -145,6 +154,8 @@ class ShieldedNavigator(NavigatorWrapper):
         log_events: bool = False,
         remember: bool = False,
         risk: RiskOptions | None = None,
+        route: RouteOptions | None = None,
+        model: RiskOptions | None = None,
     ) -> None:
         super().__init__(inner)
         self.max_events = max_events
@@ -159,14 +170,19 @@ class ShieldedNavigator(NavigatorWrapper):
         self.risk = risk
         """Also mask moves whose one-step collision probability under this declared model
         exceeds its delta (assure.shield.risk); None: off."""
+        self.route = route
+        """Keep to progress moves on a risk-weighted route (assure.shield.route); None: off."""
+        self.model = risk or model or RiskOptions()
+        """The assumed disturbance the route part prices (the risk part's own when on)."""
         if remember:
             self.name = f"{inner.name}+mask+memory"
 
     def initial_own(self, n: int, view: View) -> ShieldState:
-        mapped = self.remember or self.risk is not None
-        known = np.zeros((n, *view.size), dtype=bool) if mapped else None
-        risk = RiskMap.empty(n, view.size) if self.risk is not None else None
-        return ShieldState(InterventionLog(n, self.max_events), known, risk)
+        weighs = self.risk is not None or self.route is not None
+        known = np.zeros((n, *view.size), dtype=bool) if self.remember or weighs else None
+        risk = RiskMap.empty(n, view.size) if weighs else None
+        route = RouteMap.empty(n, view.size) if self.route is not None else None
+        return ShieldState(InterventionLog(n, self.max_events), known, risk, route)
 
     def reset_own(self, own: ShieldState, index: np.ndarray, view: View) -> ShieldState:
         own.log.reset(index)
@@ -174,12 +190,16 @@ class ShieldedNavigator(NavigatorWrapper):
             own.known[index] = False
         if own.risk is not None:
             own.risk.reset(index)
+        if own.route is not None:
+            own.route.reset(index)
         return own
 
     def own_stats(self, own: ShieldState) -> dict[str, np.ndarray]:
         stats = {"interventions": own.log.counts.copy()}
-        if own.risk is not None:
+        if self.risk is not None:
             stats["risk_excess_steps"] = own.risk.excess.copy()
+        if own.route is not None:
+            stats["route_replans"] = own.route.replans.copy()
         if self.log_events:
             stats["intervention_log"] = own.log.per_episode()
         return stats
@@ -195,18 +215,53 @@ class ShieldedNavigator(NavigatorWrapper):
         blocked = view.blocked | remembered_blocked(own.known, view)
         if own.risk is None:
             return blocked
-        return self._risk_forbidden(view, own.risk, blocked, active)
+        moves = self._move_risks(view, own.risk, blocked, active)
+        if own.route is not None:
+            return self._route_forbidden(view, own, blocked, moves, active)
+        forbidden, none = risky_moves(blocked, moves, self.risk)
+        own.risk.excess += none & active
+        return forbidden
 
-    def _risk_forbidden(self, view: View, risk: RiskMap, blocked: np.ndarray,
-                        active: np.ndarray) -> np.ndarray:
+    def _move_risks(self, view: View, risk: RiskMap, blocked: np.ndarray,
+                    active: np.ndarray) -> np.ndarray:
+        """One-step collision probability (B, 4) of each move under the assumed model."""
         record_free_readings(risk.reads, view, active)
         record_visit(risk.visited, view, active)
-        flown = at_neighbours(risk.visited, view, False)
-        reads = at_neighbours(risk.reads, view, 0)
-        moves = risk_of_moves(blocked, flown, reads, self.risk)
-        forbidden, none = risky_moves(blocked, moves, self.risk)
-        risk.excess += none & active
-        return forbidden
+        return risk_of_moves(blocked, *self._neighbour_reads(view, risk), self.model)
+
+    def _neighbour_reads(self, view: View, risk: RiskMap) -> tuple[np.ndarray, np.ndarray]:
+        return at_neighbours(risk.visited, view, False), at_neighbours(risk.reads, view, 0)
+
+    def _route_forbidden(self, view: View, own: ShieldState, blocked: np.ndarray,
+                         moves: np.ndarray, active: np.ndarray) -> np.ndarray:
+        """Everything but the (least risky) progress moves on the route field."""
+        route, opt = own.route, self.route
+        # The route prices only the wind's share: a miss on the target is a risk of every
+        # new cell alike (confirm's business), and pricing it would dilute the weight.
+        wind = side_risk(blocked, *self._neighbour_reads(view, own.risk), self.model)
+        now = np.where(blocked, np.inf, step_costs(wind, opt.weight))
+        n_known = own.known.sum(axis=(1, 2))
+        stale = active & (~route.planned | (n_known != route.n_known))
+        self._replan(view, own, stale)
+        here, after = route.values(view.position)
+        progress = progress_moves(here, after, now, opt.tolerance)
+        # A field planned before this step's free readings can lack a progress move that
+        # a fresh one has; only a fresh field without one means no path (a halt).
+        lost = active & ~progress.any(axis=1) & ~stale
+        if lost.any():
+            self._replan(view, own, lost)
+            here, after = route.values(view.position)
+            progress = progress_moves(here, after, now, opt.tolerance)
+        delta = None if self.risk is None else self.risk.delta
+        allowed, none = least_risky_progress(progress, moves, delta)
+        own.risk.excess += none & active
+        return ~allowed
+
+    def _replan(self, view: View, own: ShieldState, rows: np.ndarray) -> None:
+        idx = np.flatnonzero(rows)
+        if idx.size:
+            own.route.replan(idx, own.known, own.risk.visited, own.risk.reads, view.goal,
+                             (self.model.wind, self.model.sensor_miss), self.route)
 
     def distribution(self, view: View, state: WrappedState) -> tuple[np.ndarray, Any]:
         """The inner distribution renormalised over the safe moves (no logging)."""
@@ -220,7 +275,7 @@ class ShieldedNavigator(NavigatorWrapper):
         probs, state.inner = self.inner.distribution(view, state.inner)
         u = rng.random(probs.shape[0])
         actions = choose_with(probs, deterministic, u)
-        if not self.remember and self.risk is None:
+        if not self.remember and self.risk is None and self.route is None:
             # The check reads the observation itself (the cheapest gather, at every step);
             # the blocked mask is only built when some move must be replaced.
             blocked, bad = None, proposes_blocked(view.obs, actions)

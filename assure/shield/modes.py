@@ -9,6 +9,8 @@ A mode is ``off`` or ``+``-joined parts, written in a canonical order (``mask+me
   again (:class:`~assure.shield.confirm.ConfirmingNavigator`, outside the mask).
 - ``risk``: moves whose one-step collision probability under a declared wind and
   sensor-miss model exceeds delta are masked (:mod:`assure.shield.risk`).
+- ``route``: only moves that make progress on a risk-weighted route to the goal
+  (:mod:`assure.shield.route`); with ``risk``, delta picks among those moves.
 - ``rta``: runtime assurance, a Simplex switch that hands a stuck navigator to the planner
   (:class:`~assure.shield.rta.RuntimeAssuredNavigator`), inside the mask.
 
@@ -20,7 +22,7 @@ Example:
     >>> ShieldMode.choices()[:6]
     ('off', 'mask', 'mask+memory', 'mask+confirm', 'mask+risk', 'mask+rta')
     >>> len(ShieldMode.choices())
-    17
+    33
     >>> ShieldMode.parse("mask+mask")
     Traceback (most recent call last):
     ...
@@ -42,6 +44,7 @@ if TYPE_CHECKING:
     from assure.navigators.base import Navigator
     from assure.shield.monitor import RTAOptions
     from assure.shield.risk import RiskOptions
+    from assure.shield.route import RouteOptions
 
 OFF = "off"
 
@@ -53,6 +56,7 @@ class ShieldPart(StrEnum):
     MEMORY = "memory"
     CONFIRM = "confirm"
     RISK = "risk"
+    ROUTE = "route"
     RTA = "rta"
 
 
@@ -112,11 +116,12 @@ class ShieldMode:
 
     def wrap(
         self, navigator: Navigator, rta: RTAOptions | None = None, log_events: bool = False,
-        risk: RiskOptions | None = None,
+        risk: RiskOptions | None = None, route: RouteOptions | None = None,
     ) -> Navigator:
         """``navigator`` behind this mode's parts (itself when off): rta innermost, then
-        the mask (with memory and risk), then confirm outermost. ``risk`` sets the risk
-        part's model and delta (default: assure.shield.risk.RiskOptions())."""
+        the mask (with memory, risk and route), then confirm outermost. ``risk`` sets the
+        assumed model and delta of the risk and route parts (default:
+        assure.shield.risk.RiskOptions()), ``route`` the route part's pricing."""
         if self.is_off:
             return navigator
         from assure.shield.confirm import ConfirmingNavigator
@@ -124,16 +129,25 @@ class ShieldMode:
         from assure.shield.rta import RuntimeAssuredNavigator
 
         inner = RuntimeAssuredNavigator(navigator, rta) if self.has(ShieldPart.RTA) else navigator
+        model = self._risk_options(risk)
         shielded: Navigator = ShieldedNavigator(
             inner, log_events=log_events, remember=self.has(ShieldPart.MEMORY),
-            risk=self._risk_options(risk))
+            risk=model if self.has(ShieldPart.RISK) else None,
+            route=self._route_options(route), model=model)
         if self.has(ShieldPart.CONFIRM):
             shielded = ConfirmingNavigator(shielded)
         shielded.name = f"{navigator.name}+{self}"
         return shielded
 
+    def _route_options(self, route: RouteOptions | None) -> RouteOptions | None:
+        if not self.has(ShieldPart.ROUTE):
+            return None
+        from assure.shield.route import RouteOptions
+
+        return route or RouteOptions()
+
     def _risk_options(self, risk: RiskOptions | None) -> RiskOptions | None:
-        if not self.has(ShieldPart.RISK):
+        if not (self.has(ShieldPart.RISK) or self.has(ShieldPart.ROUTE)):
             return None
         from dataclasses import replace
 

@@ -114,9 +114,14 @@ def risk_of_moves(blocked: np.ndarray, flown: np.ndarray, reads: np.ndarray,
                   opt: RiskOptions) -> np.ndarray:
     """One-step collision probability (B, 4) of each move under the assumed model."""
     target = neighbour_chance(blocked, flown, reads, opt, target=True)
+    return (1.0 - opt.wind) * target + side_risk(blocked, flown, reads, opt)
+
+
+def side_risk(blocked: np.ndarray, flown: np.ndarray, reads: np.ndarray,
+              opt: RiskOptions) -> np.ndarray:
+    """The wind's share (B, 4) of each move's one-step risk: a push into a side cell."""
     side = neighbour_chance(blocked, flown, reads, opt, target=False)
-    risk = (1.0 - opt.wind) * target
-    return risk + opt.wind / 2.0 * (np.roll(side, -1, axis=1) + np.roll(side, 1, axis=1))
+    return opt.wind / 2.0 * (np.roll(side, -1, axis=1) + np.roll(side, 1, axis=1))
 
 
 def risky_moves(blocked: np.ndarray, risk: np.ndarray, opt: RiskOptions

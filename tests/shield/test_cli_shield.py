@@ -27,7 +27,23 @@ def test_confirm_reports_hovers_in_the_records(run_cli, tmp_path):
     assert sum(r["hovers"] for r in rows) > 0
 
 
+def test_route_takes_the_assumed_model_and_reports_replans(run_cli, tmp_path):
+    rec = tmp_path / "r.jsonl"
+    res = run_cli(*BASE, "--shield", "route+mask", "--assume", "wind=0.1", "--json",
+                  "--records", str(rec))
+    assert res.code == 0, res.err
+    data = json.loads(res.out)
+    assert data["shield"] == "mask+route" and data["risk_assume"] == "wind=0.1,sensor-miss=0"
+    assert "risk_bound" not in data  # no delta without the risk part
+    rows = [json.loads(line) for line in rec.read_text().splitlines()]
+    assert all(r["route_replans"] >= 1 for r in rows)
+
+
 @pytest.mark.parametrize(("args", "needle"), [
+    (("--shield", "mask+route+route"), "part 'route' is given twice"),
+    (("--shield", "mask+route", "--assume", "wind=-0.1"), "--assume: wind=-0.1 must be in"),
+    (("--shield", "mask+route", "--risk-delta", "0.02"), "--risk-delta: only with a shield"),
+    (("--shield", "mask+risk+route", "--risk-delta", "1"), "--risk-delta: 1.0 must be in (0, 1)"),
     (("--shield", "mask+wings"), "--shield: shield 'mask+wings': 'wings' is not a shield part"),
     (("--shield", "mask+rta+rta"), "part 'rta' is given twice"),
     (("--shield", "memory"), "every shield part builds on 'mask'"),
