@@ -45,6 +45,8 @@ from assure.world.actions import MOVES
 DEFAULT_WEIGHT = 120.0
 DEFAULT_TOLERANCE = 0.5
 DEFAULT_DENSITY = 0.125
+REPLAN_CHUNK = 256
+"""Drones planned in one graph (about 1 MB of edges per 32x32 drone)."""
 
 
 @dataclass(frozen=True)
@@ -179,8 +181,10 @@ class RouteMap:
                reads: np.ndarray, goal: np.ndarray, model: tuple[float, float],
                opt: RouteOptions) -> None:
         """Fresh fields for the drones at ``idx`` on everything they know now."""
-        costs = move_costs(known[idx], visited[idx], reads[idx], *model, opt)
-        self.field[idx] = route_fields(costs, known[idx], goal[idx])
+        # In chunks: one graph of every drone at the first step would take gigabytes.
+        for part in np.array_split(idx, -(-len(idx) // REPLAN_CHUNK)):
+            costs = move_costs(known[part], visited[part], reads[part], *model, opt)
+            self.field[part] = route_fields(costs, known[part], goal[part])
         self.planned[idx] = True
         self.n_known[idx] = known[idx].sum(axis=(1, 2))
         self.replans[idx] += 1
