@@ -20,7 +20,7 @@ Example:
     >>> str(ShieldMode.parse("off")), ShieldMode.parse("mask+memory").has("memory")
     ('off', True)
     >>> ShieldMode.choices()[:6]
-    ('off', 'mask', 'mask+memory', 'mask+confirm', 'mask+risk', 'mask+rta')
+    ('off', 'mask', 'mask+memory', 'mask+confirm', 'mask+risk', 'mask+route')
     >>> len(ShieldMode.choices())
     33
     >>> ShieldMode.parse("mask+mask")
