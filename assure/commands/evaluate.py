@@ -9,7 +9,12 @@ from typing import Any
 
 from assure import limits
 from assure.errors import InputError
-from assure.evaluation.build import build_disturbance, build_navigator, build_risk
+from assure.evaluation.build import (
+    build_disturbance,
+    build_navigator,
+    build_risk,
+    build_route,
+)
 from assure.evaluation.metrics import summarize
 from assure.evaluation.runner import evaluate_config, evaluate_layouts
 from assure.fileio import atomic_write_text
@@ -41,6 +46,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="risk part's highest one-step collision probability (default 0.06)")
     p.add_argument("--risk-fallback", choices=["least-risky", "halt"], default=None,
                    help="risk part, when no move is under delta (default least-risky)")
+    p.add_argument("--route-weight", type=float, default=None,
+                   help="route part's steps of detour per unit of -log(survival) (default 120; "
+                        "higher: fewer wind collisions, longer paths)")
     p.add_argument("--fault", default=None, help="fault models, e.g. sensor-miss=0.05,wind=0.1")
     p.add_argument("--records", default=None, help="write per-episode records (JSON Lines) here")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -70,7 +78,8 @@ def _check_args(args: argparse.Namespace) -> None:
 def run(args: argparse.Namespace) -> int:
     _check_args(args)
     risk = build_risk(args.shield, args.assume, args.risk_delta, args.risk_fallback)
-    navigator = build_navigator(args.navigator, args.shield, risk)
+    route = build_route(args.shield, args.route_weight)
+    navigator = build_navigator(args.navigator, args.shield, risk, route)
     disturbance, faults = build_disturbance(args.fault)
     kw = {"deterministic": args.deterministic, "max_steps": args.max_steps,
           "disturbance": disturbance}

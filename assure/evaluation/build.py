@@ -10,14 +10,32 @@ from assure.navigators.base import Navigator
 from assure.navigators.registry import make_navigator
 from assure.shield.modes import ShieldMode
 from assure.shield.risk import DEFAULT_ASSUME, DEFAULT_DELTA, RiskOptions, parse_assume
+from assure.shield.route import RouteOptions
 
 
 def build_navigator(
-    name: str, shield: str | ShieldMode = "off", risk: RiskOptions | None = None
+    name: str, shield: str | ShieldMode = "off", risk: RiskOptions | None = None,
+    route: RouteOptions | None = None,
 ) -> Navigator:
     """The navigator, wrapped in the runtime shield unless ``shield`` is off; ``risk`` is
-    the risk part's disturbance model and delta (its defaults when None)."""
-    return ShieldMode.parse(shield).wrap(make_navigator(name), risk=risk)
+    the risk part's disturbance model and delta, ``route`` the route part's pricing (their
+    defaults when None)."""
+    return ShieldMode.parse(shield).wrap(make_navigator(name), risk=risk, route=route)
+
+
+def build_route(shield: str | ShieldMode, weight: float | None) -> RouteOptions | None:
+    """The route part's options from ``--route-weight`` (None: its defaults); refused
+    without the route part."""
+    mode = ShieldMode.parse(shield)
+    if weight is None:
+        return None
+    if not mode.has("route"):
+        raise InputError("--route-weight: only with a shield that has the route part (e.g. "
+                         f"--shield {mode if not mode.is_off else 'mask'}+route)")
+    try:
+        return RouteOptions(weight=weight)
+    except InputError as exc:
+        raise InputError(f"--route-weight: {exc}, e.g. --route-weight 120") from None
 
 
 def build_risk(

@@ -64,11 +64,11 @@ class RouteOptions:
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.weight) and self.weight >= 0.0):
-            raise InputError(f"route weight {self.weight!r}: must be a finite number >= 0")
+            raise InputError(f"route weight {self.weight!r} must be a finite number >= 0")
         if not (math.isfinite(self.tolerance) and 0.0 <= self.tolerance < 1.0):
-            raise InputError(f"route tolerance {self.tolerance!r}: must be in [0, 1)")
+            raise InputError(f"route tolerance {self.tolerance!r} must be in [0, 1)")
         if not (math.isfinite(self.density) and 0.0 <= self.density < 1.0):
-            raise InputError(f"route density {self.density!r}: must be in [0, 1)")
+            raise InputError(f"route density {self.density!r} must be in [0, 1)")
 
 
 def cell_chances(known: np.ndarray, visited: np.ndarray, reads: np.ndarray,

@@ -37,10 +37,15 @@ def test_route_takes_the_assumed_model_and_reports_replans(run_cli, tmp_path):
     assert "risk_bound" not in data  # no delta without the risk part
     rows = [json.loads(line) for line in rec.read_text().splitlines()]
     assert all(r["route_replans"] >= 1 for r in rows)
+    heavy = run_cli(*BASE, "--shield", "mask+route", "--route-weight", "300", "--json")
+    assert heavy.code == 0, heavy.err
 
 
 @pytest.mark.parametrize(("args", "needle"), [
     (("--shield", "mask+route+route"), "part 'route' is given twice"),
+    (("--shield", "mask+route", "--route-weight", "-1"), "--route-weight: route weight -1.0"),
+    (("--shield", "mask+route", "--route-weight", "nan"), "must be a finite number >= 0"),
+    (("--shield", "mask+risk", "--route-weight", "120"), "--route-weight: only with a shield"),
     (("--shield", "mask+route", "--assume", "wind=-0.1"), "--assume: wind=-0.1 must be in"),
     (("--shield", "mask+route", "--risk-delta", "0.02"), "--risk-delta: only with a shield"),
     (("--shield", "mask+risk+route", "--risk-delta", "1"), "--risk-delta: 1.0 must be in (0, 1)"),
