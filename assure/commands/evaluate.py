@@ -9,7 +9,12 @@ from typing import Any
 
 from assure import limits
 from assure.errors import InputError
-from assure.evaluation.build import build_disturbance, build_navigator, build_risk
+from assure.evaluation.build import (
+    build_disturbance,
+    build_navigator,
+    build_risk,
+    build_route,
+)
 from assure.evaluation.metrics import summarize
 from assure.evaluation.runner import evaluate_config, evaluate_layouts
 from assure.fileio import atomic_write_text
@@ -33,13 +38,17 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--deterministic", action="store_true", help="most probable move, no sampling")
     p.add_argument("--shield", default="off",
                    help="runtime shield: off or +-joined parts of mask, memory, confirm, risk, "
-                        "rta (e.g. mask+memory+rta)")
+                        "route, rta (e.g. mask+memory+route+rta)")
     p.add_argument("--assume", default=None,
-                   help="risk part's disturbance model (default wind=0.05,sensor-miss=0.01)")
+                   help="risk and route parts' disturbance model (default "
+                        "wind=0.05,sensor-miss=0.01)")
     p.add_argument("--risk-delta", type=float, default=None,
                    help="risk part's highest one-step collision probability (default 0.06)")
     p.add_argument("--risk-fallback", choices=["least-risky", "halt"], default=None,
                    help="risk part, when no move is under delta (default least-risky)")
+    p.add_argument("--route-weight", type=float, default=None,
+                   help="route part's steps of detour per unit of -log(survival) (default 120; "
+                        "higher: fewer wind collisions, longer paths)")
     p.add_argument("--fault", default=None, help="fault models, e.g. sensor-miss=0.05,wind=0.1")
     p.add_argument("--records", default=None, help="write per-episode records (JSON Lines) here")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -69,7 +78,8 @@ def _check_args(args: argparse.Namespace) -> None:
 def run(args: argparse.Namespace) -> int:
     _check_args(args)
     risk = build_risk(args.shield, args.assume, args.risk_delta, args.risk_fallback)
-    navigator = build_navigator(args.navigator, args.shield, risk)
+    route = build_route(args.shield, args.route_weight)
+    navigator = build_navigator(args.navigator, args.shield, risk, route)
     disturbance, faults = build_disturbance(args.fault)
     kw = {"deterministic": args.deterministic, "max_steps": args.max_steps,
           "disturbance": disturbance}
@@ -83,8 +93,10 @@ def run(args: argparse.Namespace) -> int:
             navigator, args.size, args.obstacles, args.episodes, args.seed, **kw
         )
     summary = summarize(result)
-    if risk is not None:
+    if ShieldMode.parse(args.shield).has("risk"):
         summary.update(risk_summary(result, risk))
+    elif risk is not None:  # route alone: it prices the model, it has no delta or bound
+        summary.update(risk_assume=risk.assumption)
     summary.update(navigator=args.navigator, shield=args.shield, faults=faults, seed=args.seed,
                    max_steps=args.max_steps, suite=args.suite, size=args.size,
                    n_obstacles=args.obstacles)
