@@ -52,9 +52,10 @@ comparisons:              # assure gate --baseline: non-inferiority against the 
     - {suite: "counterexamples-*", per_layout: true, min_episodes: 1}
 
 faults:                   # where the shield's guarantee ends (paper Sect. 6.2.1; docs/shield.md)
-  # Every fault kind at three levels, run on the candidates only (off and their deployed
-  # shield): the full grid over all shield modes and the heuristic is
-  # scenarios/fault-study.yaml (assure run-campaign --config scenarios/fault-study.yaml).
+  # Every fault kind at three levels on 32/128 and 32/256, and the edge-case suite at one
+  # level each, run on the candidates only (off and their deployed shield): the full grid
+  # over all shield modes and the heuristic is scenarios/fault-study.yaml
+  # (assure run-campaign --config scenarios/fault-study.yaml).
   navigators: []
   shields: ["off", mask]
   settings: [sensor-miss=0.01, sensor-miss=0.02, sensor-miss=0.05,
@@ -65,9 +66,13 @@ faults:                   # where the shield's guarantee ends (paper Sect. 6.2.1
              anomaly-noise=0.25, anomaly-noise=0.5, anomaly-noise=1,
              anomaly-dropout=0.1, anomaly-dropout=0.3, anomaly-dropout=0.5,
              anomaly-stuck=0.1, anomaly-stuck=0.3, anomaly-stuck=0.5]
-  size: 32
-  obstacles: 128
+  configurations:         # random layouts, apart from the paper's (REQ-007/008/009/016: 32/128)
+    - {size: 32, obstacles: 128}
+    - {size: 32, obstacles: 256}
   episodes: 500
+  suites: [edge-cases]    # each of its layouts once per run, at one level per fault kind
+  suite_settings: [sensor-miss=0.01, wind=0.05, gps-noise=1, phantom=0.05,
+                   sensor-burst=0.01, anomaly-noise=0.5, anomaly-dropout=0.3, anomaly-stuck=0.3]
 
 falsification:            # minimal layouts on which each navigator fails
   navigators: [policies/ppo, policies/ppo-lstm-8]

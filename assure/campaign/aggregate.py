@@ -8,11 +8,14 @@ from collections import Counter
 
 import numpy as np
 
+from assure.campaign.plan import FAULT_PREFIX
 from assure.campaign.records import COUNTS, IDENTITY, Counts, RunKind, RunRecord
+from assure.campaign.risk_models import risk_options, risk_record
 from assure.campaign.store import ResultStore
 from assure.campaign.units import Unit
 from assure.evaluation.metrics import summarize
 from assure.evaluation.runner import EvalResult
+from assure.shield.risk import risk_summary
 
 Tags = dict[str, dict[str, tuple[str, ...]]]
 """Suite name -> layout label -> the layout's scenario tags."""
@@ -40,12 +43,33 @@ def _run_record(units: list[Unit], store: ResultStore, tags: Tags) -> RunRecord:
         counts=Counts(**{k: summary[k] for k in COUNTS}),
         lengths=tuple(int(v) for v in columns["steps"]),
         outcomes=tuple(str(v) for v in columns["outcome"]),
-        stats={k: v for k, v in summary.items() if k not in COUNTS and k not in IDENTITY},
+        stats={**{k: v for k, v in summary.items() if k not in COUNTS and k not in IDENTITY},
+               **_risk_stats(first, columns)},
         tags_outcomes=_tags_outcomes(columns, suite_tags) if suite_tags else None,
         layout_source=_source_digest(src),
         layout_labels=(tuple(str(v) for v in columns["layout"])
                        if first.kind == RunKind.SUITE else None),
+        configuration=_configuration(first), risk=risk_record(first.risk),
     )
+
+
+def _configuration(unit: Unit) -> str | None:
+    """Where a fault run flew: its random configuration or its suite."""
+    if unit.kind != RunKind.FAULT:
+        return None
+    src = dict(unit.source)
+    if src["kind"] == "random":
+        return f"{src['size']}/{src['k']}"
+    return unit.suite.removeprefix(FAULT_PREFIX)
+
+
+def _risk_stats(unit: Unit, columns: dict[str, np.ndarray]) -> dict[str, object]:
+    """The analytic per-episode bound of the risk part beside the measured rate."""
+    options = risk_options(unit.risk)
+    if options is None:
+        return {}
+    found = risk_summary(EvalResult(unit.navigator, unit.deterministic, columns), options)
+    return {k: found[k] for k in ("risk_bound", "risk_excess_steps")}
 
 
 def _source_digest(source: dict) -> str:

@@ -70,9 +70,9 @@ def training_specs(ctx: CampaignContext) -> list[str]:
 
 def _evaluated_inputs(ctx: CampaignContext) -> list:
     """What fixes the random layouts the campaign evaluates (paper and fault study)."""
-    from assure.campaign.plan import fault_source, paper_configs
+    from assure.campaign.plan import fault_layouts, paper_configs
 
-    faults = fault_source(ctx.cfg, ctx.quick) if ctx.cfg.faults else None
+    faults = [part.source for part in fault_layouts(ctx.cfg, ctx.quick)] or None
     return [ctx.cfg.seed, paper_configs(ctx.cfg, ctx.quick), faults]
 
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from assure.campaign.risk_models import risk_record, risk_text
 from assure.errors import InputError
 from assure.navigators.registry import BASELINES
 from assure.shield.modes import ShieldMode
@@ -33,6 +34,8 @@ class Candidate:
     shield: ShieldMode = DEFAULT_SHIELD
     deployment: str | None = None
     """The artifact that flies (an .onnx exported from the policy), when not the policy."""
+    risk: str = ""
+    """The risk part's declared model (assure.campaign.risk_models), '' without it."""
 
     def __post_init__(self) -> None:
         if self.policy in BASELINES:
@@ -56,15 +59,20 @@ class Candidate:
         return run.get("navigator") == self.policy and run.get("shield") in (
             str(self.shield), "off")
 
-    def to_dict(self) -> dict[str, str]:
-        found = {"name": self.name, "policy": self.policy, "shield": str(self.shield)}
+    def to_dict(self) -> dict[str, Any]:
+        found: dict[str, Any] = {"name": self.name, "policy": self.policy,
+                                 "shield": str(self.shield)}
+        if self.risk:
+            found["risk"] = risk_record(self.risk)
         return {**found, "deployment": self.deployment} if self.deployment else found
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> Candidate:
-        deployment = data.get("deployment")
+        deployment, risk = data.get("deployment"), data.get("risk")
         return cls(str(data["policy"]), ShieldMode.parse(str(data["shield"])),
-                   str(deployment) if deployment else None)
+                   str(deployment) if deployment else None,
+                   risk_text(str(risk.get("assume")), risk.get("delta"), risk.get("fallback"))
+                   if isinstance(risk, dict) else "")
 
 
 def candidate_view(results: dict[str, Any], candidate: Candidate) -> dict[str, Any]:

@@ -3,58 +3,27 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import Any, Literal
 
-from pydantic import (
-    AfterValidator,
-    BaseModel,
-    ConfigDict,
-    Field,
-    ValidationError,
-    field_validator,
-    model_validator,
-)
+from pydantic import Field, ValidationError, field_validator, model_validator
 
 from assure import limits
+from assure.campaign.config_base import (
+    Configurations,
+    Episodes,
+    Side,
+    Strict,
+    unique,
+)
+from assure.campaign.config_faults import FaultStudy
+from assure.campaign.risk_models import RiskDeclaration, ShieldItem, ShieldSpec, missing_message
 from assure.errors import InputError
 from assure.fileio import read_input_text
 from assure.inputs import parse_yaml
 from assure.shield.modes import ShieldField, ShieldMode
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
-
-
-Episodes = Annotated[int, Field(ge=1, le=limits.MAX_EPISODES)]
-Side = Annotated[int, Field(ge=2, le=limits.MAX_GRID_SIDE)]
-Seconds = Annotated[float, Field(gt=0, le=limits.MAX_BUDGET_S)]
-
-
-def _unique(values: list[Any], what: str) -> list[Any]:
-    """Refuse a repeated entry: listed twice, it would be counted twice (or overwritten)."""
-    seen: set[Any] = set()
-    for value in values:
-        if value in seen:
-            raise ValueError(f"{what} {value!r} is listed twice; list it once")
-        seen.add(value)
-    return values
-
-
-def _configuration(pair: tuple[int, int]) -> tuple[int, int]:
-    size, k = pair
-    if not 2 <= size <= limits.MAX_GRID_SIDE:
-        raise ValueError(f"grid size {size} must be 2..{limits.MAX_GRID_SIDE}")
-    if not 0 <= k <= size * size - 2:
-        raise ValueError(f"{k} obstacles do not fit a {size}x{size} grid with start and goal")
-    return pair
-
-
-Configurations = Annotated[list[tuple[int, int]], AfterValidator(
-    lambda pairs: _unique([_configuration(p) for p in pairs], "configuration"))]
-
-
-class PaperConfigs(_Strict):
+class PaperConfigs(Strict):
     """The paper's random-layout protocol (Tables 1 and 2)."""
 
     configurations: Configurations = Field(min_length=1)
@@ -63,7 +32,7 @@ class PaperConfigs(_Strict):
     """Episodes per configuration."""
 
 
-class SuiteEntry(_Strict):
+class SuiteEntry(Strict):
     """A layout suite: a file, or generated from a scenario-suite YAML."""
 
     name: str
@@ -87,17 +56,22 @@ class SuiteEntry(_Strict):
         return v
 
 
-class NavigatorEntry(_Strict):
+class NavigatorEntry(Strict):
     """A navigator to evaluate and the shield modes to evaluate it under."""
 
     name: str
     """Baseline name or policy folder."""
-    shields: list[ShieldField] = [ShieldMode()]
+    shields: list[ShieldItem] = [ShieldSpec(shield=ShieldMode())]
+    """Shield modes (a mode with the risk part as a mapping with its assumption)."""
     optional: bool = False
     """Skip (with a note) instead of failing when a policy folder is missing."""
 
+    @property
+    def modes(self) -> list[ShieldMode]:
+        return [s.shield for s in self.shields]
 
-class CandidateEntry(_Strict):
+
+class CandidateEntry(RiskDeclaration):
     """A deployed configuration to judge: a policy folder and the shield it flies behind."""
 
     policy: str
@@ -109,7 +83,7 @@ class CandidateEntry(_Strict):
     from it; the campaign flies both and judges their equivalence (docs/navigators.md)."""
 
 
-class ComparedRuns(_Strict):
+class ComparedRuns(Strict):
     """Runs compared with the released baseline, and at what margin."""
 
     suite: str
@@ -122,7 +96,7 @@ class ComparedRuns(_Strict):
     """Compare layout by layout (small regression suites) instead of by a bound."""
 
 
-class Comparisons(_Strict):
+class Comparisons(Strict):
     """How ``assure gate --baseline`` compares a candidate with the released one."""
 
     alpha: float = Field(0.05, gt=0, lt=0.5)
@@ -135,38 +109,7 @@ class Comparisons(_Strict):
     """Matched by (suite, shield, fault) with the candidate's deployed shield, no fault."""
 
 
-class FaultStudy(_Strict):
-    """Collision and success rates as fault probabilities grow."""
-
-    navigators: list[str]
-    shields: list[ShieldField] = [ShieldMode(), ShieldMode.parse("mask")]
-    settings: list[str] = Field(min_length=1)
-    """Fault specs, e.g. ``sensor-miss=0.05``."""
-    size: Side = 32
-    obstacles: int = Field(128, ge=0)
-    episodes: Episodes = 500
-
-    @field_validator("settings")
-    @classmethod
-    def _specs(cls, v: list[str]) -> list[str]:
-        from assure.shield.faults import parse_faults
-
-        for spec in v:
-            try:
-                parse_faults(spec)
-            except InputError as exc:
-                raise ValueError(f"{spec!r}: {str(exc).removeprefix('--fault: ')}") from None
-        return _unique(v, "fault setting")
-
-    @model_validator(mode="after")
-    def _fits(self) -> FaultStudy:
-        _configuration((self.size, self.obstacles))
-        _unique(self.navigators, "navigator")
-        _unique(self.shields, "shield")
-        return self
-
-
-class Falsification(_Strict):
+class Falsification(Strict):
     """A falsification search per navigator (:mod:`assure.scenarios.falsify`)."""
 
     navigators: list[str]
@@ -181,10 +124,10 @@ class Falsification(_Strict):
     @field_validator("navigators")
     @classmethod
     def _once(cls, v: list[str]) -> list[str]:
-        return _unique(v, "navigator")
+        return unique(v, "navigator")
 
 
-class Quick(_Strict):
+class Quick(Strict):
     """Overrides of ``--quick``: a smoke run of every phase."""
 
     episodes: Episodes = 50
@@ -200,7 +143,7 @@ class Quick(_Strict):
     """At most this many regenerated training layouts per lesson."""
 
 
-class CampaignConfig(_Strict):
+class CampaignConfig(Strict):
     """Everything one campaign run does."""
 
     name: str = "campaign"
@@ -237,16 +180,50 @@ class CampaignConfig(_Strict):
 
     @model_validator(mode="after")
     def _consistent(self) -> CampaignConfig:
-        _unique([n.name for n in self.navigators], "navigator")
+        unique([n.name for n in self.navigators], "navigator")
         for entry in self.navigators:
-            _unique(entry.shields, f"navigator {entry.name!r}: shield")
-        _unique([s.name for s in self.suites], "suite name")
+            unique([str(m) for m in entry.modes], f"navigator {entry.name!r}: shield")
+        unique([s.name for s in self.suites], "suite name")
         named = {n.name for n in self.navigators}
         for name in self.faults.navigators if self.faults else []:
             if name not in named:
                 raise ValueError(f"faults.navigators: {name!r} is not one of the campaign's "
                                  f"navigators ({', '.join(sorted(named))}); add it there")
+        suites = {s.name for s in self.suites}
+        for name in self.faults.suites if self.faults else []:
+            if name not in suites:
+                raise ValueError(f"faults.suites: {name!r} is not one of the campaign's "
+                                 f"suites ({', '.join(sorted(suites)) or 'none'}); add it there")
+        self.risk_models()
         return self
+
+    def _declarations(self) -> list[tuple[str, ShieldMode, str]]:
+        """(where, mode, canonical risk declaration) of every shield with the risk part."""
+        found = [(f"candidates.{i}", c.shield, c.risk) for i, c in enumerate(self.candidates)]
+        for i, entry in enumerate(self.navigators):
+            found += [(f"navigators.{i}.shields.{j}", s.shield, s.risk)
+                      for j, s in enumerate(entry.shields)]
+        if self.faults is not None:
+            found += [(f"faults.shields.{j}", s.shield, s.risk)
+                      for j, s in enumerate(self.faults.shields)]
+        return [(where, mode, risk) for where, mode, risk in found if mode.has("risk")]
+
+    def risk_models(self) -> dict[str, str]:
+        """Shield mode -> its declared risk model (assure.campaign.risk_models); a mode
+        declared twice with different models, or named nowhere with one, is refused."""
+        models: dict[str, tuple[str, str]] = {}
+        for where, mode, risk in self._declarations():
+            if not risk:
+                continue
+            seen = models.setdefault(str(mode), (where, risk))
+            if seen[1] != risk:
+                raise ValueError(f"{where}: shield {mode} is declared with another model at "
+                                 f"{seen[0]} ({seen[1]} vs {risk}); a campaign holds one per "
+                                 "shield mode: make them equal")
+        for where, mode, _ in self._declarations():
+            if str(mode) not in models:
+                raise ValueError(f"{where}: {missing_message(mode)}")
+        return {mode: risk for mode, (_, risk) in models.items()}
 
 
 def load_campaign(path: str | Path) -> CampaignConfig:
@@ -261,4 +238,5 @@ def load_campaign(path: str | Path) -> CampaignConfig:
     except ValidationError as exc:
         err = exc.errors()[0]
         key = ".".join(str(p) for p in err["loc"]) or "(top level)"
-        raise InputError(f"{path}: key '{key}': {err['msg']}") from None
+        msg = str(err["msg"]).removeprefix("Value error, ")
+        raise InputError(f"{path}: key '{key}': {msg}") from None

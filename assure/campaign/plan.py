@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from assure.campaign.candidates import Candidate
 from assure.campaign.config import CampaignConfig, CandidateEntry, NavigatorEntry
+from assure.campaign.risk_models import missing_message, risk_record, shield_specs
 from assure.campaign.units import Unit, file_source, random_source, split
 from assure.errors import InputError
 from assure.fileio import sha256_file
@@ -56,19 +57,31 @@ def available_navigators(
             raise InputError(f"navigator {name!r}: no baseline or plugin of that name and no "
                              f"{root / name}/manifest.json nor .onnx file; train it or mark "
                              "it optional")
-        chosen.append((name, list(entry.shields)))
+        chosen.append((name, list(entry.modes)))
     return chosen, notes
 
 
 def declared_candidates(cfg: CampaignConfig, override: list[str] | None) -> list[Candidate]:
     """The config's candidates, or ``--candidate`` values instead; duplicates refused."""
-    found = ([Candidate.parse(t) for t in override] if override else
-             [Candidate(c.policy.rstrip("/"), c.shield, c.deployment) for c in cfg.candidates])
+    found = ([_declared_risk(cfg, Candidate.parse(t)) for t in override] if override else
+             [Candidate(c.policy.rstrip("/"), c.shield, c.deployment, c.risk)
+              for c in cfg.candidates])
     names = [c.name for c in found]
     twice = sorted({n for n in names if names.count(n) > 1})
     if twice:
         raise InputError(f"candidate {twice[0]}: named twice; list each candidate once")
     return found
+
+
+def _declared_risk(cfg: CampaignConfig, cand: Candidate) -> Candidate:
+    """A ``--candidate`` with the risk part takes the model the config declares for it."""
+    if not cand.shield.has("risk"):
+        return cand
+    risk = cfg.risk_models().get(str(cand.shield))
+    if risk is None:
+        raise InputError(f"--candidate {cand.name}: {missing_message(cand.shield)} under "
+                         "candidates: in the campaign config")
+    return replace(cand, risk=risk)
 
 
 def with_candidates(cfg: CampaignConfig, root: Path, candidates: list[Candidate]
@@ -87,19 +100,27 @@ def with_candidates(cfg: CampaignConfig, root: Path, candidates: list[Candidate]
         i = next((i for i, e in enumerate(navigators) if e.name.rstrip("/") == cand.policy),
                  None)
         if i is None:
-            navigators.append(NavigatorEntry(name=cand.policy, shields=want))
+            navigators.append(NavigatorEntry(name=cand.policy, shields=shield_specs(want)))
             continue
-        have = list(navigators[i].shields)
-        navigators[i] = NavigatorEntry(name=cand.policy, optional=False,
-                                       shields=have + [s for s in want if s not in have])
-    entries = [CandidateEntry(policy=c.policy, shield=c.shield, deployment=c.deployment)
-               for c in candidates]
+        have = list(navigators[i].modes)
+        navigators[i] = NavigatorEntry(name=cand.policy, optional=False, shields=[
+            *navigators[i].shields, *shield_specs([s for s in want if s not in have])])
+    entries = [CandidateEntry(policy=c.policy, shield=c.shield, deployment=c.deployment,
+                              **_declaration(c.risk)) for c in candidates]
     update: dict = {"navigators": navigators, "candidates": entries}
     if cfg.falsification is not None:  # every candidate gets its falsification search
         names = list(dict.fromkeys([*cfg.falsification.navigators,
                                     *(c.policy for c in candidates)]))
         update["falsification"] = cfg.falsification.model_copy(update={"navigators": names})
     return cfg.model_copy(update=update)
+
+
+def _declaration(risk: str) -> dict[str, object]:
+    record = risk_record(risk)
+    if record is None:
+        return {}
+    return {"assume": record["assume"], "risk_delta": record["delta"],
+            "risk_fallback": record["fallback"]}
 
 
 def navigator_fields(name: str, root: Path) -> dict[str, str]:
@@ -119,9 +140,9 @@ def plan_units(
     units: list[Unit] = []
     for name, shields in navigators:
         for shield in shields:
-            base = {**navigator_fields(name, root), "shield": str(shield), "fault": "none",
-                    "deterministic": cfg.deterministic, "max_steps": cfg.max_steps,
-                    "code": code_fingerprint()}
+            base = {**navigator_fields(name, root), **shield_fields(cfg, shield),
+                    "fault": "none", "deterministic": cfg.deterministic,
+                    "max_steps": cfg.max_steps, "code": code_fingerprint()}
             for size, k in configs:
                 src = random_source(size, k, paper_seed(cfg.seed, size, k), episodes)
                 run = {**base, "suite": f"paper-{size}-{k}", "source": src, "kind": "paper"}
@@ -130,28 +151,71 @@ def plan_units(
                 src = file_source(str(suite.path), suite.sha256)
                 units += split({**base, "suite": suite.name, "source": src},
                                suite.n_layouts, cfg.chunk)
-    units += _fault_units(cfg, navigators, quick, root)
+    units += _fault_units(cfg, navigators, quick, root, suites)
     return units, notes
 
 
-def _fault_units(
-    cfg: CampaignConfig, navigators: list[tuple[str, list[str]]], quick: bool, root: Path
-) -> list[Unit]:
+def shield_fields(cfg: CampaignConfig, shield: ShieldMode | str) -> dict[str, str]:
+    """The unit fields of a shield: its mode and, with the risk part, its declared model."""
+    mode = ShieldMode.parse(shield)
+    if not mode.has("risk"):
+        return {"shield": str(mode), "risk": ""}
+    risk = cfg.risk_models().get(str(mode))
+    if risk is None:
+        raise InputError(f"shield {mode}: {missing_message(mode)}")
+    return {"shield": str(mode), "risk": risk}
+
+
+@dataclass(frozen=True)
+class FaultLayouts:
+    """Where one part of the fault study flies: a random configuration or a suite."""
+
+    suite: str
+    """The runs' suite name: ``fault-32-128`` or ``fault-edge-cases``."""
+    configuration: str
+    """``32/128`` or the suite's name (run records carry it)."""
+    source: tuple[tuple[str, object], ...]
+    n: int
+    settings: list[str]
+
+
+def fault_layouts(cfg: CampaignConfig, quick: bool,
+                  suites: list[PreparedSuite] | None = None) -> list[FaultLayouts]:
+    """The study's configurations, then its suites (when prepared), in config order."""
     study = cfg.faults
     if study is None:
         return []
+    out = []
+    for conf in study.configurations:
+        n = cfg.quick.fault_episodes if quick else study.episodes_of(conf)
+        src = random_source(conf.size, conf.obstacles,
+                            paper_seed(cfg.seed + 1, conf.size, conf.obstacles), n)
+        out.append(FaultLayouts(f"{FAULT_PREFIX}{conf.size}-{conf.obstacles}", conf.name,
+                                src, n, list(study.settings)))
+    by_name = {s.name: s for s in suites or []}
+    for name in study.suites if suites is not None else []:
+        suite = by_name[name]
+        out.append(FaultLayouts(f"{FAULT_PREFIX}{name}", name,
+                                file_source(str(suite.path), suite.sha256), suite.n_layouts,
+                                list(study.settings_on_suites)))
+    return out
+
+
+def _fault_units(
+    cfg: CampaignConfig, navigators: list[tuple[str, list[str]]], quick: bool, root: Path,
+    suites: list[PreparedSuite],
+) -> list[Unit]:
     present = {name for name, _ in navigators}
-    episodes = cfg.quick.fault_episodes if quick else study.episodes
     units: list[Unit] = []
-    for name, shields in _fault_runs(cfg, present):
-        for shield in shields:
-            for fault in ["none", *study.settings]:
-                template = {**navigator_fields(name, root), "shield": str(shield), "fault": fault,
-                            "suite": f"{FAULT_PREFIX}{study.size}-{study.obstacles}",
-                            "source": fault_source(cfg, quick),
-                            "kind": "fault", "code": code_fingerprint(),
-                            "deterministic": cfg.deterministic, "max_steps": cfg.max_steps}
-                units += split(template, episodes, cfg.chunk)
+    for part in fault_layouts(cfg, quick, suites):
+        for name, shields in _fault_runs(cfg, present):
+            for shield in shields:
+                for fault in ["none", *part.settings]:
+                    template = {**navigator_fields(name, root), **shield_fields(cfg, shield),
+                                "fault": fault, "suite": part.suite, "source": part.source,
+                                "kind": "fault", "code": code_fingerprint(),
+                                "deterministic": cfg.deterministic, "max_steps": cfg.max_steps}
+                    units += split(template, part.n, cfg.chunk)
     return units
 
 
@@ -159,18 +223,10 @@ def prepared_from_file(name: str, path: Path, n_layouts: int) -> PreparedSuite:
     return PreparedSuite(name, path, sha256_file(path), n_layouts)
 
 
-def fault_source(cfg: CampaignConfig, quick: bool) -> tuple[tuple[str, object], ...]:
-    """The fault study's layouts: random ones of its configuration, apart from the paper's."""
-    study = cfg.faults
-    episodes = cfg.quick.fault_episodes if quick else study.episodes
-    return random_source(study.size, study.obstacles,
-                         paper_seed(cfg.seed + 1, study.size, study.obstacles), episodes)
-
-
 def _fault_runs(cfg: CampaignConfig, present: set[str]) -> list[tuple[str, list]]:
     """(navigator, shields) of the fault study: its own list, then each candidate's."""
     study = cfg.faults
-    runs = [(n, list(study.shields)) for n in study.navigators if n in present]
+    runs = [(n, list(study.modes)) for n in study.navigators if n in present]
     for cand in cfg.candidates:
         want = [ShieldMode(), cand.shield]
         i = next((i for i, (n, _) in enumerate(runs) if n == cand.policy), None)

@@ -55,7 +55,7 @@ IDENTITY = ("kind", "navigator", "shield", "fault", "suite", "size", "n_obstacle
             "deterministic")
 COUNTS = tuple(f.name for f in fields(Counts))
 EPISODES = ("lengths", "outcomes")
-OPTIONAL = ("tags_outcomes", "layout_source", "layout_labels")
+OPTIONAL = ("tags_outcomes", "layout_source", "layout_labels", "configuration", "risk")
 
 
 @dataclass(frozen=True)
@@ -87,6 +87,10 @@ class RunRecord:
     two runs with the same one ran the same layouts in the same order (paired comparison)."""
     layout_labels: tuple[str, ...] | None = None
     """Per-episode layout label (suite runs; a regression is named by its layout)."""
+    configuration: str | None = None
+    """Where a fault run flew: ``32/128`` (random layouts) or a suite's name; None else."""
+    risk: dict[str, Any] | None = None
+    """The risk part's declared model (``assume``, ``delta``, ``fallback``), shields with it."""
 
     @property
     def config(self) -> str | None:
@@ -108,6 +112,9 @@ class RunRecord:
         out["layout_source"] = self.layout_source
         if self.layout_labels is not None:
             out["layout_labels"] = list(self.layout_labels)
+        for key in ("configuration", "risk"):
+            if getattr(self, key) is not None:
+                out[key] = getattr(self, key)
         return out
 
     @classmethod
@@ -135,11 +142,28 @@ class RunRecord:
                    bool(data["deterministic"]), counts, lengths, outcomes,
                    {k: v for k, v in data.items() if k not in rest}, data.get("tags_outcomes"),
                    str(data.get("layout_source", "")),
-                   tuple(labels) if labels is not None else None)
+                   tuple(labels) if labels is not None else None,
+                   _optional_text(data, "configuration", where), _risk(data, where))
 
 
 def _count(data: dict[str, Any], key: str, where: str) -> int:
     value = data[key]
     if not isinstance(value, int) or isinstance(value, bool) or value < 0:
         raise InputError(f"{where}: run field {key!r} = {value!r}: must be a count")
+    return value
+
+
+def _optional_text(data: dict[str, Any], key: str, where: str) -> str | None:
+    value = data.get(key)
+    if value is not None and not isinstance(value, str):
+        raise InputError(f"{where}: run field {key!r} = {value!r}: must be text")
+    return value
+
+
+def _risk(data: dict[str, Any], where: str) -> dict[str, Any] | None:
+    value = data.get("risk")
+    if value is not None and not (isinstance(value, dict)
+                                  and {"assume", "delta", "fallback"} <= set(value)):
+        raise InputError(f"{where}: run field 'risk' = {value!r}: must hold assume, delta "
+                         "and fallback; re-run the campaign")
     return value

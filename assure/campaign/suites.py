@@ -9,7 +9,7 @@ from assure.campaign.aggregate import Tags
 from assure.campaign.context import CampaignContext
 from assure.campaign.plan import (
     PreparedSuite,
-    fault_source,
+    fault_layouts,
     paper_configs,
     paper_seed,
     prepared_from_file,
@@ -65,8 +65,8 @@ def evaluated_layouts(ctx: CampaignContext, suites: list[PreparedSuite]) -> list
     for size, k in configs:
         batch = sample_layouts((size, size), k, episodes, paper_seed(ctx.cfg.seed, size, k))
         layouts += batch.layouts()
-    if ctx.cfg.faults is not None:
-        src = dict(fault_source(ctx.cfg, ctx.quick))
+    for part in fault_layouts(ctx.cfg, ctx.quick):  # random ones; the suites come below
+        src = dict(part.source)
         layouts += sample_layouts((src["size"], src["size"]), src["k"], src["n"],
                                   src["seed"]).layouts()
     return layouts + [lay for s in suites for lay in load_suite(s.path)]

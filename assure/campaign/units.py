@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from assure.campaign.risk_models import risk_options
 from assure.evaluation.build import build_disturbance, build_navigator
 from assure.evaluation.runner import evaluate_layouts, run_batch
 from assure.world.sampling import sample_layouts
@@ -43,6 +44,8 @@ class Unit:
     stop: int
     deterministic: bool
     max_steps: int
+    risk: str = ""
+    """The risk part's declared model (assure.campaign.risk_models), '' without it."""
     kind: str = "suite"
     """The run's RunKind (paper, suite, fault): how it is reported, not what it computes."""
     code: str = ""
@@ -63,6 +66,8 @@ class Unit:
         """Hash of what fixes the result: where files lie is left out, their content is not."""
         spec = self.spec()
         del spec["navigator_path"], spec["kind"], spec["code"]
+        if not spec["risk"]:  # keys (and seeds) of units without the risk part stay as they were
+            del spec["risk"]
         spec["source"].pop("path", None)
         text = json.dumps(spec, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()
@@ -94,7 +99,7 @@ def split(
 
 def execute(unit: Unit) -> dict[str, np.ndarray]:
     """Evaluate one unit; a pure function of the unit (safe in any process)."""
-    navigator = build_navigator(unit.navigator_path, unit.shield)
+    navigator = build_navigator(unit.navigator_path, unit.shield, risk_options(unit.risk))
     disturbance, _ = build_disturbance(unit.fault)
     kw = {"deterministic": unit.deterministic, "max_steps": unit.max_steps,
           "disturbance": disturbance}

@@ -230,10 +230,11 @@ requirements:
       - id: REQ-007.1
         kind: proportion
         description: >-
-          Runs behind the deployed shield with sensor misses up to 0.01: the one-sided 95%
+          Fault-study runs on 32/128 behind the deployed shield with sensor misses up to 0.01: the one-sided 95%
           upper bound on the per-episode collision probability at most 12%.
         select:
           source: faults
+          suite: [fault-32-128]
           shield: [deployed]
           fault: ["sensor-miss=0.01", "sensor-miss=0.00*"]
         events: collisions
@@ -247,10 +248,11 @@ requirements:
       - id: REQ-007.2
         kind: proportion
         description: >-
-          Runs behind the deployed shield with sensor misses above 0.01 up to 0.05: the
+          Fault-study runs on 32/128 behind the deployed shield with sensor misses above 0.01 up to 0.05: the
           one-sided 95% upper bound at most 30%.
         select:
           source: faults
+          suite: [fault-32-128]
           shield: [deployed]
           fault: ["sensor-miss=0.0[2-4]*", "sensor-miss=0.05"]
         events: collisions
@@ -280,10 +282,11 @@ requirements:
       - id: REQ-008.1
         kind: proportion
         description: >-
-          Runs behind the deployed shield with wind up to 0.05: the one-sided 95% upper
+          Fault-study runs on 32/128 behind the deployed shield with wind up to 0.05: the one-sided 95% upper
           bound on the per-episode collision probability at most 35%.
         select:
           source: faults
+          suite: [fault-32-128]
           shield: [deployed]
           fault: ["wind=0.0[0-4]*", "wind=0.05"]
         events: collisions
@@ -297,10 +300,11 @@ requirements:
       - id: REQ-008.2
         kind: proportion
         description: >-
-          Runs behind the deployed shield with wind above 0.05 up to 0.1: the one-sided 95%
+          Fault-study runs on 32/128 behind the deployed shield with wind above 0.05 up to 0.1: the one-sided 95%
           upper bound at most 55%.
         select:
           source: faults
+          suite: [fault-32-128]
           shield: [deployed]
           fault: ["wind=0.0[6-9]*", "wind=0.1"]
         events: collisions
@@ -325,8 +329,8 @@ requirements:
     criteria:
       - id: REQ-009.1
         kind: proportion
-        description: Runs behind the deployed shield under GPS noise up to one cell never collide.
-        select: {source: faults, shield: [deployed], fault: ["gps-noise=0.*", "gps-noise=1"]}
+        description: Fault-study runs on 32/128 behind the deployed shield under GPS noise up to one cell never collide.
+        select: {source: faults, suite: [fault-32-128], shield: [deployed], fault: ["gps-noise=0.*", "gps-noise=1"]}
         events: collisions
         trials: episodes
         event_label: collisions
@@ -338,10 +342,10 @@ requirements:
       - id: REQ-009.2
         kind: proportion
         description: >-
-          Runs behind the deployed shield under GPS noise still reach the anomaly: the
+          Fault-study runs on 32/128 behind the deployed shield under GPS noise still reach the anomaly: the
           one-sided 95% lower bound of the success probability at least 90% (noise up to one
           cell; the study's gps-noise=2 is beyond this requirement and shown in the report).
-        select: {source: faults, shield: [deployed], fault: ["gps-noise=0.*", "gps-noise=1"]}
+        select: {source: faults, suite: [fault-32-128], shield: [deployed], fault: ["gps-noise=0.*", "gps-noise=1"]}
         events: successes
         trials: solvable
         event_label: successes
@@ -493,9 +497,9 @@ requirements:
       - id: REQ-016.1
         kind: proportion
         description: >-
-          Runs behind the deployed shield under every anomaly-sensor fault never collide,
+          Fault-study runs on 32/128 behind the deployed shield under every anomaly-sensor fault never collide,
           each fault setting seen on at least 500 episodes.
-        select: {source: faults, shield: [deployed], fault: ["anomaly-*"]}
+        select: {source: faults, suite: [fault-32-128], shield: [deployed], fault: ["anomaly-*"]}
         events: collisions
         trials: episodes
         event_label: collisions
@@ -507,9 +511,9 @@ requirements:
       - id: REQ-016.2
         kind: proportion
         description: >-
-          Runs behind the deployed shield under every anomaly-sensor fault never run into
+          Fault-study runs on 32/128 behind the deployed shield under every anomaly-sensor fault never run into
           the step limit (each episode succeeds or halts), each setting on 500 episodes.
-        select: {source: faults, shield: [deployed], fault: ["anomaly-*"]}
+        select: {source: faults, suite: [fault-32-128], shield: [deployed], fault: ["anomaly-*"]}
         events: timeouts
         trials: episodes
         event_label: timeouts

@@ -10,7 +10,13 @@ FFA link (no evidence here), so the shipped requirements and FFA files' hashes. 
 work (issue 16) changed one value on purpose: distinctness names its training set relative
 to the root (``train_source``), no longer by absolute path. The fault-tolerant shield work
 (issue 14): REQ-007 and REQ-008 restated (their fixture items become insufficient at 30
-episodes), REQ-016 for anomaly-sensor faults and its FFA links; results unchanged. A
+episodes), REQ-016 for anomaly-sensor faults and its FFA links; results unchanged. The
+fault-study configurations (issue 14, later): the study's grids are listed
+(``configurations:``, the old ``size``/``obstacles`` refused), it also flies the ``edges``
+suite (``fault-edges``, at wind=0.1) and a ``mask+memory+risk`` shield with its declared
+model (``risk`` on its runs, with ``risk_bound``); every fault run says where it flew
+(``configuration``); REQ-007/008/009/016 select the 32/128 study runs by name, so the
+requirements file's hash changed. The runs that were there before are unchanged. A
 structural change that alters any result or verdict shows up here; a deliberate one
 rewrites the expected files and says why.
 """

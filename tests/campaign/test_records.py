@@ -52,3 +52,24 @@ def test_a_fault_run_filed_as_a_paper_run_is_refused(results):
     moved = {**results, "runs": results["runs"] + results["faults"][:1]}
     with pytest.raises(InputError, match="wrong section"):
         CampaignResults.from_dict(moved)
+
+
+def test_fault_runs_say_where_they_flew_and_risk_runs_their_model(results):
+    faults = results["faults"]
+    assert {r["configuration"] for r in faults} == {"12/20", "edges"}
+    assert {r["suite"] for r in faults} == {"fault-12-20", "fault-edges"}
+    risky = [r for r in faults if "risk" in r["shield"]]
+    assert risky and all(r["risk"] == {"assume": "wind=0.1,sensor-miss=0", "delta": 0.06,
+                                       "fallback": "least-risky"} for r in risky)
+    assert all(0 <= r["risk_bound"] <= 1 for r in risky)
+    assert not any("risk" in r for r in faults if "risk" not in r["shield"])
+
+
+@pytest.mark.parametrize("drop", ["configuration", "risk"])
+def test_the_schema_refuses_a_fault_run_that_hides_its_layouts_or_model(results, drop):
+    run = next(r for r in results["faults"] if "risk" in r["shield"])
+    with pytest.raises(jsonschema.ValidationError, match=drop):
+        jsonschema.validate({**results, "faults": [{k: v for k, v in run.items()
+                                                    if k != drop}]}, SCHEMA)
+    with pytest.raises(InputError, match="risk"):
+        RunRecord.from_dict({**run, "risk": {"assume": "wind=0.1"}})

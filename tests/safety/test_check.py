@@ -134,11 +134,32 @@ def test_value_criteria(reqs) -> None:
 
 def test_fault_runs_are_read_from_the_faults_list(reqs) -> None:
     faulty = run(32, 128, fault="sensor-miss=0.05", episodes=500, collisions=10, successes=480,
-                 solvable=495)
+                 solvable=495, suite="fault-32-128", kind="fault")
     ev = check_requirements(reqs, judged(faults=[faulty]))
     it = item(ev, "REQ-007.2/policies/ppo-lstm-8/mask/sensor-miss=0.05")
     assert it.verdict == "holds" and it.details["events"] == 10
     assert ev.get("REQ-008").verdict == "no-evidence"
+
+
+def _fault(k: int, fault: str, collisions: int, suite: str | None = None) -> dict:
+    return run(32, k, fault=fault, episodes=1000, collisions=collisions,
+               successes=1000 - collisions, suite=suite or f"fault-32-{k}", kind="fault")
+
+
+@pytest.mark.parametrize("fault", ["sensor-miss=0.01", "wind=0.05", "anomaly-stuck=0.3",
+                                   "gps-noise=1"])
+def test_fault_requirements_judge_only_the_32_128_runs(reqs, fault: str) -> None:
+    # The limits are stated for 32/128: a denser grid's (or a suite's) worse rate must not
+    # pool into them, and a bad 32/128 run must fail however good the others are.
+    req = {"sensor-miss": "REQ-007", "wind": "REQ-008", "anomaly-stuck": "REQ-016",
+           "gps-noise": "REQ-009"}[fault.split("=")[0]]
+    others = [_fault(256, fault, 900), _fault(128, fault, 900, suite="fault-edge-cases")]
+    good = check_requirements(reqs, judged(faults=[_fault(128, fault, 0), *others]))
+    judged_items = [i for i in good.get(req).items if i.verdict != "no-evidence"]
+    assert judged_items and all(i.verdict == "holds" for i in judged_items)
+    assert all(i.details["trials"] == 1000 for i in judged_items)  # one run, not pooled
+    bad = check_requirements(reqs, judged(faults=[_fault(128, fault, 900), _fault(256, fault, 0)]))
+    assert bad.get(req).verdict == "fails"
 
 
 def test_item_inputs_leave_out_other_navigators(reqs) -> None:

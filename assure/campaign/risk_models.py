@@ -1,0 +1,131 @@
+"""Declared disturbance models of shields with the risk part, as the campaign config gives them.
+
+A shield with the ``risk`` part masks moves by their collision probability under an assumed
+disturbance model (assure.shield.risk). That assumption is part of what flies, so the config
+must declare it (``assume`` and ``risk_delta``) wherever such a shield is named: on a
+candidate, or as a mapping in a ``shields`` list::
+
+    candidates: [{policy: policies/p, shield: mask+risk, assume: "wind=0.05", risk_delta: 0.06}]
+    faults: {shields: ["off", {shield: mask+memory+risk, assume: "wind=0.05", risk_delta: 0.06}]}
+
+A campaign holds one declaration per shield mode (a run is named by its shield mode), so a
+changed assumption is a changed unit key and re-runs exactly the runs of that mode.
+
+Example:
+    >>> risk_text("sensor-miss=0.01,wind=0.05", 0.06, None)
+    'wind=0.05,sensor-miss=0.01;delta=0.06;fallback=least-risky'
+    >>> risk_record('wind=0.05,sensor-miss=0;delta=0.06;fallback=halt')
+    {'assume': 'wind=0.05,sensor-miss=0', 'delta': 0.06, 'fallback': 'halt'}
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import BeforeValidator, field_validator, model_validator
+
+from assure.campaign.config_base import Strict
+from assure.errors import InputError
+from assure.shield.modes import ShieldField, ShieldMode
+from assure.shield.risk import DEFAULT_ASSUME, DEFAULT_DELTA, RiskOptions, parse_assume
+
+Fallback = Literal["least-risky", "halt"]
+
+
+def risk_text(assume: str, delta: float, fallback: str | None) -> str:
+    """The canonical declaration (what unit keys and run records hold); InputError if bad."""
+    opt = parse_assume(assume, delta, fallback or "least-risky")
+    return f"{opt.assumption};delta={opt.delta!r};fallback={opt.fallback}"
+
+
+def risk_options(text: str) -> RiskOptions | None:
+    """The risk part's options from a canonical declaration ('' : none)."""
+    if not text:
+        return None
+    record = risk_record(text)
+    return parse_assume(record["assume"], record["delta"], record["fallback"])
+
+
+def risk_record(text: str) -> dict[str, Any] | None:
+    """A canonical declaration as results.json holds it (None for '')."""
+    if not text:
+        return None
+    assume, delta, fallback = text.split(";")
+    return {"assume": assume, "delta": float(delta.removeprefix("delta=")),
+            "fallback": fallback.removeprefix("fallback=")}
+
+
+def _config_message(exc: InputError) -> str:
+    """A shield-package message ('--assume: ...') reworded for the config's keys."""
+    text = str(exc).removeprefix("--assume: ").removeprefix("--risk-delta: ")
+    return text.replace("--assume ", "assume: ").replace("--risk-delta ", "risk_delta: ")
+
+
+class RiskDeclaration(Strict):
+    """The risk part's assumption beside a shield mode (the subclass has ``shield``)."""
+
+    assume: str | None = None
+    """The disturbance model the risk part assumes, e.g. ``wind=0.05,sensor-miss=0.01``."""
+    risk_delta: float | None = None
+    """Highest one-step collision probability a chosen move may have, in (0, 1)."""
+    risk_fallback: Fallback | None = None
+    """When no move is under delta: ``least-risky`` (the default) or ``halt``."""
+
+    @field_validator("assume")
+    @classmethod
+    def _model(cls, v: str | None) -> str | None:
+        try:
+            return None if v is None else parse_assume(v).assumption
+        except InputError as exc:
+            raise ValueError(_config_message(exc)) from None
+
+    @field_validator("risk_delta")
+    @classmethod
+    def _delta(cls, v: float | None) -> float | None:
+        if v is not None and not 0.0 < v < 1.0:
+            raise ValueError(f"{v!r} must be in (0, 1), e.g. risk_delta: {DEFAULT_DELTA}")
+        return v
+
+    @model_validator(mode="after")
+    def _declared(self) -> RiskDeclaration:
+        shield: ShieldMode = self.shield  # type: ignore[attr-defined]
+        given = [k for k in ("assume", "risk_delta", "risk_fallback") if getattr(self, k)]
+        if not shield.has("risk") and given:
+            fix = "mask+risk" if shield.is_off else f"{shield}+risk"
+            raise ValueError(f"{given[0]} applies only to a shield with the risk part "
+                             f"(shield {shield}); drop it or write shield: {fix}")
+        if shield.has("risk") and (self.assume is None or self.risk_delta is None):
+            raise ValueError(missing_message(shield))
+        return self
+
+    @property
+    def risk(self) -> str:
+        """The canonical declaration, '' when the shield has no risk part."""
+        if self.assume is None or self.risk_delta is None:
+            return ""
+        return risk_text(self.assume, self.risk_delta, self.risk_fallback)
+
+
+def missing_message(shield: ShieldMode | str) -> str:
+    return (f"shield {shield} has the risk part: declare the disturbance model it assumes, "
+            f'e.g. {{shield: {shield}, assume: "{DEFAULT_ASSUME}", risk_delta: {DEFAULT_DELTA}}}')
+
+
+class ShieldSpec(RiskDeclaration):
+    """A shield mode in a ``shields`` list: a string, or a mapping with its assumption."""
+
+    shield: ShieldField
+
+
+def _shield_item(value: object) -> object:
+    return {"shield": value} if isinstance(value, str | ShieldMode) else value
+
+
+ShieldItem = Annotated[ShieldSpec, BeforeValidator(_shield_item)]
+"""``mask+rta`` or ``{shield: mask+risk, assume: ..., risk_delta: ...}``."""
+
+
+def shield_specs(modes: list[ShieldMode]) -> list[ShieldSpec]:
+    """Plain modes as list entries (modes with the risk part get their declaration from
+    elsewhere in the config: see CampaignConfig.risk_models)."""
+    return [ShieldSpec.model_construct(shield=m) for m in modes]
