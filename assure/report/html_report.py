@@ -13,6 +13,7 @@ from assure.fileio import PACKAGE_INPUT, atomic_write_text
 from assure.report import coverage_view, plots, release_diff, tables
 from assure.report.claims import claim_sentence
 from assure.report.drawings import argument_svg
+from assure.report.fault_plots import faults_section
 from assure.report.safety_view import anchor, ffa_view, requirement_rows, trace_matrix
 from assure.report.svg import reset_ids
 from assure.safety.criteria import run_key
@@ -67,8 +68,7 @@ def build_context(
         "boxplots": plots.length_boxplots(_lengths(results)),
         "training": _training(results),
         "shield": {"columns": tables.SHIELD_KEYS, "rows": tables.shield_rows(results)},
-        "faults": {"svg": plots.fault_curves(tables.fault_curves(results)),
-                   "rows": tables.fault_rows(results)},
+        "faults": faults_section(results),
         "coverage": coverage_view.coverage_view(results.get("coverage")),
         "counterexamples": coverage_view.counterexample_cards(results.get("falsification")),
         "falsification": results.get("falsification"),

@@ -1,5 +1,6 @@
-"""The report's figures (inline SVG): Fig. 9-style box plots, Fig. 7/8-style training curves,
-fault-model curves and the coverage heatmap. Each returns None when it has nothing to draw."""
+"""The report's figures (inline SVG): Fig. 9-style box plots, Fig. 7/8-style training curves
+and the coverage heatmap (the fault curves: assure.report.fault_plots). Each returns None
+when it has nothing to draw."""
 
 from __future__ import annotations
 
@@ -82,27 +83,6 @@ def _num(v: Any) -> float | None:
     if isinstance(v, bool) or not isinstance(v, int | float):
         return None
     return None if math.isnan(v) else float(v)
-
-
-@styled
-def fault_curves(curves: dict[str, dict[str, list[tuple[float, float, float]]]]) -> str | None:
-    """``{fault kind: {label: [(level, collision rate, success rate)]}}`` -> two rows of panels."""
-    if not curves:
-        return None
-    fig, axes = new_figure(3.0 * len(curves), 4.6, 2, len(curves))
-    for col, (kind, lines) in enumerate(sorted(curves.items())):
-        for label, pts in sorted(lines.items()):
-            pts = sorted(pts)
-            x = [p[0] for p in pts]
-            axes[0][col].plot(x, [p[1] for p in pts], marker="o", ms=3, label=label)
-            axes[1][col].plot(x, [p[2] for p in pts], marker="o", ms=3, label=label)
-        axes[0][col].set_title(f"{kind}: collision rate", fontsize=8)
-        axes[1][col].set_title(f"{kind}: success rate (solvable)", fontsize=8)
-        for row in (0, 1):
-            axes[row][col].set_xlabel(kind)
-        axes[0][col].legend(fontsize=6)
-    fig.tight_layout()
-    return figure_svg(fig)
 
 
 @styled

@@ -120,47 +120,6 @@ def parse_fault(spec: str) -> dict[str, float]:
     return out
 
 
-def fault_curves(results: dict[str, Any]) -> dict[str, dict[str, list[tuple]]]:
-    """``{fault kind: {navigator (shield): [(level, collision rate, success rate)]}}``.
-
-    Only single-kind fault settings make a curve; a fault-free run of the same navigator,
-    suite and shield in the fault list is the curve's point at level 0.
-    """
-    curves: dict[str, dict[str, list[tuple]]] = {}
-    runs = [r for r in results.get("faults") or [] if r.get("episodes")]
-    clean = {_curve_key(r): r for r in runs if run_key(r, "fault") == "none"}
-    for run in runs:
-        faults = parse_fault(run_key(run, "fault"))
-        if len(faults) != 1:
-            continue
-        (kind, level), = faults.items()
-        label = f"{run_key(run, 'navigator').split('/')[-1]} ({run_key(run, 'shield')})"
-        points = curves.setdefault(kind, {}).setdefault(label, [])
-        points.append(_point(level, run))
-        zero = clean.get(_curve_key(run))
-        if zero is not None and not any(p[0] == 0.0 for p in points):
-            points.append(_point(0.0, zero))  # the fault-free run is each curve's origin
-    return curves
-
-
-def _curve_key(run: dict[str, Any]) -> tuple[str, str, str]:
-    return run_key(run, "navigator"), run_key(run, "suite"), run_key(run, "shield")
-
-
-def _point(level: float, run: dict[str, Any]) -> tuple[float, float, float]:
-    success = run.get("success_rate_solvable")
-    return (level, (run.get("collisions") or 0) / run["episodes"],
-            float(success) if success is not None else float("nan"))
-
-
-def fault_rows(results: dict[str, Any]) -> list[list[str]]:
-    """A row per fault-model run."""
-    keys = ("navigator", "suite", "shield", "fault")
-    return [[run_key(r, k) for k in keys] + [fmt_value(r.get(k)) for k in
-            ("episodes", "collisions", "successes", "success_rate_solvable", "halted")]
-            for r in results.get("faults") or []]
-
-
 def generic_table(data: dict[str, Any]) -> dict[str, Any]:
     """Any results section as scalar rows, sub-tables (dicts) and list tables (lists of dicts)."""
     scalars = [(k, fmt_value(v)) for k, v in data.items() if not isinstance(v, dict | list)]

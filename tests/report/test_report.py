@@ -187,16 +187,18 @@ def test_training_and_fault_sections_draw(tmp_path: Path) -> None:
                "faults": faults}
     reqs = load_requirements(default_requirements_path())
     ctx = build_context(results, None, load_ffa(default_ffa_path()), reqs)
-    assert ctx["training"][0]["svg"].startswith("<svg") and ctx["faults"]["svg"]
+    assert ctx["training"][0]["svg"].startswith("<svg") and ctx["faults"]["figures"]
     assert ctx["training"][0]["svg"].count("training steps") == 3  # reward, length, success
     old_names = [{"steps": r["steps"], "reward_mean": r["mean_reward"]} for r in log]
     from assure.report.plots import training_curves
 
     assert training_curves("p", old_names).count("training steps") == 1
-    from assure.report.tables import fault_curves
+    from assure.report.fault_view import panel_sets
 
-    curve = fault_curves(results)["wind"]["heuristic (mask)"]
-    assert sorted(curve) == [(0.0, 0.0, 0.9), (0.1, 0.07, 0.9)]
+    (panel,) = panel_sets(results)
+    curve = panel.curves["wind"]["mask"]
+    assert [(p.level, p.collisions.value, p.success) for p in curve] == [
+        (0.0, 0.0, 0.9), (0.1, 0.07, 0.9)]
 
 
 def test_real_distinctness_report_renders(tmp_path: Path) -> None:
