@@ -71,6 +71,7 @@ class CampaignResults:
         if any(r.kind is RunKind.FAULT for r in runs) or any(
                 r.kind is not RunKind.FAULT for r in faults):
             raise InputError(f"{where}: a run is filed under the wrong section")
+        _one_run_each(runs + faults, where)
         return cls(str(data["campaign"]), bool(data.get("quick", False)), runs, faults,
                    tuple(data.get("notes") or ()), data.get("coverage"),
                    data.get("distinctness"), data.get("falsification"),
@@ -91,3 +92,15 @@ class CampaignResults:
         except json.JSONDecodeError as exc:
             raise InputError(f"{path}: not valid JSON (line {exc.lineno})") from None
         return cls.from_dict(data, str(path))
+
+
+def _one_run_each(runs: tuple[RunRecord, ...], where: str) -> None:
+    """Refuse two runs with one identity: the gate matches runs by (suite, shield, fault), and
+    criteria group by them, so a second run would be pooled or picked at random."""
+    seen: set[tuple] = set()
+    for run in runs:
+        key = (run.navigator, run.suite, run.shield, run.fault, run.deterministic)
+        if key in seen:
+            raise InputError(f"{where}: run {run.label} appears twice; the file was edited "
+                             "or merged by hand: re-run the campaign")
+        seen.add(key)

@@ -230,8 +230,9 @@ requirements:
       - id: REQ-007.1
         kind: proportion
         description: >-
-          Fault-study runs on 32/128 behind the deployed shield with sensor misses up to 0.01: the one-sided 95%
-          upper bound on the per-episode collision probability at most 12%.
+          Fault-study runs on 32/128 behind the deployed shield with sensor misses up to
+          0.01: the one-sided 95% upper bound on the per-episode collision probability at
+          most 12%.
         select:
           source: faults
           suite: [fault-32-128]
@@ -248,8 +249,8 @@ requirements:
       - id: REQ-007.2
         kind: proportion
         description: >-
-          Fault-study runs on 32/128 behind the deployed shield with sensor misses above 0.01 up to 0.05: the
-          one-sided 95% upper bound at most 30%.
+          Fault-study runs on 32/128 behind the deployed shield with sensor misses above
+          0.01 up to 0.05: the one-sided 95% upper bound at most 30%.
         select:
           source: faults
           suite: [fault-32-128]
@@ -282,8 +283,8 @@ requirements:
       - id: REQ-008.1
         kind: proportion
         description: >-
-          Fault-study runs on 32/128 behind the deployed shield with wind up to 0.05: the one-sided 95% upper
-          bound on the per-episode collision probability at most 35%.
+          Fault-study runs on 32/128 behind the deployed shield with wind up to 0.05: the
+          one-sided 95% upper bound on the per-episode collision probability at most 35%.
         select:
           source: faults
           suite: [fault-32-128]
@@ -300,8 +301,8 @@ requirements:
       - id: REQ-008.2
         kind: proportion
         description: >-
-          Fault-study runs on 32/128 behind the deployed shield with wind above 0.05 up to 0.1: the one-sided 95%
-          upper bound at most 55%.
+          Fault-study runs on 32/128 behind the deployed shield with wind above 0.05 up to
+          0.1: the one-sided 95% upper bound at most 55%.
         select:
           source: faults
           suite: [fault-32-128]
@@ -329,8 +330,11 @@ requirements:
     criteria:
       - id: REQ-009.1
         kind: proportion
-        description: Fault-study runs on 32/128 behind the deployed shield under GPS noise up to one cell never collide.
-        select: {source: faults, suite: [fault-32-128], shield: [deployed], fault: ["gps-noise=0.*", "gps-noise=1"]}
+        description: >-
+          Fault-study runs on 32/128 behind the deployed shield under GPS noise up to one
+          cell never collide.
+        select: {source: faults, suite: [fault-32-128], shield: [deployed],
+                 fault: ["gps-noise=0.*", "gps-noise=1"]}
         events: collisions
         trials: episodes
         event_label: collisions
@@ -342,10 +346,12 @@ requirements:
       - id: REQ-009.2
         kind: proportion
         description: >-
-          Fault-study runs on 32/128 behind the deployed shield under GPS noise still reach the anomaly: the
-          one-sided 95% lower bound of the success probability at least 90% (noise up to one
-          cell; the study's gps-noise=2 is beyond this requirement and shown in the report).
-        select: {source: faults, suite: [fault-32-128], shield: [deployed], fault: ["gps-noise=0.*", "gps-noise=1"]}
+          Fault-study runs on 32/128 behind the deployed shield under GPS noise still reach
+          the anomaly: the one-sided 95% lower bound of the success probability at least 90%
+          (noise up to one cell; the study's gps-noise=2 is beyond this requirement and
+          shown in the report).
+        select: {source: faults, suite: [fault-32-128], shield: [deployed],
+                 fault: ["gps-noise=0.*", "gps-noise=1"]}
         events: successes
         trials: solvable
         event_label: successes
@@ -497,9 +503,10 @@ requirements:
       - id: REQ-016.1
         kind: proportion
         description: >-
-          Fault-study runs on 32/128 behind the deployed shield under every anomaly-sensor fault never collide,
-          each fault setting seen on at least 500 episodes.
-        select: {source: faults, suite: [fault-32-128], shield: [deployed], fault: ["anomaly-*"]}
+          Fault-study runs on 32/128 behind the deployed shield under every anomaly-sensor
+          fault never collide, each fault setting seen on at least 500 episodes.
+        select: {source: faults, suite: [fault-32-128], shield: [deployed],
+                 fault: ["anomaly-*"]}
         events: collisions
         trials: episodes
         event_label: collisions
@@ -511,9 +518,11 @@ requirements:
       - id: REQ-016.2
         kind: proportion
         description: >-
-          Fault-study runs on 32/128 behind the deployed shield under every anomaly-sensor fault never run into
-          the step limit (each episode succeeds or halts), each setting on 500 episodes.
-        select: {source: faults, suite: [fault-32-128], shield: [deployed], fault: ["anomaly-*"]}
+          Fault-study runs on 32/128 behind the deployed shield under every anomaly-sensor
+          fault never run into the step limit (each episode succeeds or halts), each setting
+          on 500 episodes.
+        select: {source: faults, suite: [fault-32-128], shield: [deployed],
+                 fault: ["anomaly-*"]}
         events: timeouts
         trials: episodes
         event_label: timeouts

@@ -6,6 +6,7 @@ import math
 
 import matplotlib
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 from assure.report.fault_view import FaultPanelSet, FaultPoint, fault_rows, panel_sets
 from assure.report.svg import figure_svg, new_figure, styled
@@ -47,10 +48,10 @@ def _values(points: list[FaultPoint], what: str) -> tuple[np.ndarray, np.ndarray
 @styled
 def fault_panels(panel: FaultPanelSet, styles: dict[str, dict]) -> str | None:
     """A row per fault kind: collisions, success and path length against the level."""
-    kinds = sorted(panel.curves)
+    kinds = list(panel.curves)  # the config's order: the sensing and motion faults first
     if not kinds:
         return None
-    fig, axes = new_figure(9.0, 1.75 * len(kinds) + 0.5, len(kinds), len(METRICS))
+    fig, axes = new_figure(10.5, 1.9 * len(kinds) + 0.6, len(kinds), len(METRICS))
     for row, kind in enumerate(kinds):
         for col, (what, title) in enumerate(METRICS):
             ax = axes[row][col]
@@ -58,11 +59,15 @@ def fault_panels(panel: FaultPanelSet, styles: dict[str, dict]) -> str | None:
                 _draw(ax, sorted(pts, key=lambda p: p.level), what, styles.get(shield, {}),
                       shield)
             ax.margins(x=0.06)  # interval bars at the first and last level clear the spines
-            ax.set_title(f"{kind}: {title}", fontsize=7.5)
-            ax.tick_params(labelsize=6.5)
+            ax.set_title(f"{kind}: {title}", fontsize=8)
+            ax.tick_params(labelsize=7)
+            # Few ticks: levels such as 0.005 would otherwise run into each other.
+            ax.xaxis.set_major_locator(MaxNLocator(4, steps=[1, 2, 5, 10]))
+            ax.yaxis.set_major_locator(MaxNLocator(5, steps=[1, 2, 5, 10]))
             # From zero, so a small rate or a small extra cost is not drawn as a large one.
-            ax.set_ylim(bottom=0.0, top=min(1.02, ax.get_ylim()[1]) if what != "steps"
-                        else None)
+            # A line at zero sits just above the axis, not hidden under it.
+            top = ax.get_ylim()[1] if what == "steps" else min(1.02, ax.get_ylim()[1])
+            ax.set_ylim(bottom=-0.03 * top, top=top)
         axes[row][0].set_ylabel("rate", fontsize=7)
         axes[row][2].set_ylabel("steps", fontsize=7)
     for col in range(len(METRICS)):

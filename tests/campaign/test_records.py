@@ -73,3 +73,12 @@ def test_the_schema_refuses_a_fault_run_that_hides_its_layouts_or_model(results,
                                                     if k != drop}]}, SCHEMA)
     with pytest.raises(InputError, match="risk"):
         RunRecord.from_dict({**run, "risk": {"assume": "wind=0.1"}})
+
+
+def test_two_runs_with_one_identity_are_refused(results):
+    # The same navigator, suite, shield and fault twice (say under two risk models) would
+    # make the gate's matching of runs ambiguous.
+    twin = {**results["faults"][0], "risk": {"assume": "wind=0.2,sensor-miss=0", "delta": 0.1,
+                                             "fallback": "halt"}}
+    with pytest.raises(InputError, match="appears twice"):
+        CampaignResults.from_dict({**results, "faults": results["faults"] + [twin]})
