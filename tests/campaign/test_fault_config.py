@@ -138,3 +138,36 @@ def test_cli_candidate_with_the_risk_part_needs_a_declared_model(
                   str(tmp_path / "o"), "--candidate", "policies/p@mask+risk")
     assert res.code == 2 and "declare the disturbance model" in res.err
     assert not (tmp_path / "o").exists()
+
+
+def test_a_risk_candidate_flies_and_records_its_declared_model(tmp_path: Path) -> None:
+    from assure.campaign.candidates import Candidate
+    from assure.campaign.plan import declared_candidates
+
+    cfg = load_campaign(_write(tmp_path, {"shields": ["off"]}, candidates=[
+        {"policy": "policies/p", "shield": "mask+risk", "assume": "wind=0.02",
+         "risk_delta": 0.05, "risk_fallback": "halt"}]))
+    (cand,) = declared_candidates(cfg, None)
+    assert cand.risk == "wind=0.02,sensor-miss=0;delta=0.05;fallback=halt"
+    record = cand.to_dict()
+    assert record["risk"] == {"assume": "wind=0.02,sensor-miss=0", "delta": 0.05,
+                              "fallback": "halt"}
+    assert Candidate.from_dict(record) == cand  # the gate reads back what was judged
+    # --candidate with the risk part takes the model the config declares for that mode.
+    (again,) = declared_candidates(cfg, ["policies/q@mask+risk"])
+    assert again.risk == cand.risk
+
+
+def test_the_declared_model_is_the_one_the_shield_flies(tmp_path: Path) -> None:
+    # Not only recorded: a unit under a windier assumption masks more moves.
+    from dataclasses import replace
+
+    from assure.campaign.risk_models import risk_text
+    from assure.campaign.units import execute
+
+    (unit,) = [u for u in _fault_units(tmp_path, shields=[RISK], settings=["wind=0.1"])
+               if u.suite == "fault-8-10" and u.fault == "none"][:1]
+    calm = execute(replace(unit, risk=risk_text("wind=0", 0.5, None)))
+    windy = execute(replace(unit, risk=risk_text("wind=0.9", 0.05, "halt")))
+    assert not (calm["outcome"] == windy["outcome"]).all() or not (
+        calm["steps"] == windy["steps"]).all()
