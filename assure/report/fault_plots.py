@@ -10,6 +10,7 @@ from matplotlib.ticker import MaxNLocator
 
 from assure.report.fault_view import FaultPanelSet, FaultPoint, fault_rows, panel_sets
 from assure.report.svg import figure_svg, new_figure, styled
+from assure.shield.modes import ShieldMode
 
 METRICS = (("collision rate", "collision rate (95% CP)"),
            ("success", "success over solvable (95% CP)"),
@@ -55,9 +56,10 @@ def fault_panels(panel: FaultPanelSet, styles: dict[str, dict]) -> str | None:
     for row, kind in enumerate(kinds):
         for col, (what, title) in enumerate(METRICS):
             ax = axes[row][col]
-            for shield, pts in sorted(panel.curves[kind].items()):
-                _draw(ax, sorted(pts, key=lambda p: p.level), what, styles.get(shield, {}),
-                      shield)
+            curves = panel.curves[kind]
+            for shield in sorted(curves, key=_canonical):  # legend in the canonical order
+                _draw(ax, sorted(curves[shield], key=lambda p: p.level), what,
+                      styles.get(shield, {}), shield)
             ax.margins(x=0.06)  # interval bars at the first and last level clear the spines
             ax.set_title(f"{kind}: {title}", fontsize=8)
             ax.tick_params(labelsize=7)
@@ -75,8 +77,8 @@ def fault_panels(panel: FaultPanelSet, styles: dict[str, dict]) -> str | None:
     handles, labels = axes[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="upper center", ncol=min(4, len(labels)), fontsize=7,
                frameon=False, title="shield", title_fontsize=7)
-    fig.tight_layout(rect=(0, 0, 1, 1 - 0.45 / fig.get_figheight() * math.ceil(
-        len(labels) / 4)))
+    legend_in = 0.25 + 0.17 * math.ceil(len(labels) / 4)  # its title and rows, in inches
+    fig.tight_layout(rect=(0, 0, 1, 1 - legend_in / fig.get_figheight()))
     return figure_svg(fig)
 
 
@@ -93,7 +95,13 @@ def _draw(ax, points: list[FaultPoint], what: str, style: dict, label: str) -> N
 def faults_section(results: dict) -> dict:
     """The report's fault section: a figure per panel set, and every run as a table row."""
     panels = panel_sets(results)
-    modes = list(dict.fromkeys(s for p in panels for c in p.curves.values() for s in c))
+    modes = sorted({s for p in panels for c in p.curves.values() for s in c}, key=_canonical)
     styles = shield_styles(modes)
     figures = [{"title": p.title, "svg": fault_panels(p, styles)} for p in panels]
     return {"figures": [f for f in figures if f["svg"]], "rows": fault_rows(results)}
+
+
+def _canonical(mode: str) -> tuple[int, str]:
+    """A shield mode's place in ShieldMode.choices() (off, mask, then by parts)."""
+    choices = ShieldMode.choices()
+    return (choices.index(mode), mode) if mode in choices else (len(choices), mode)
