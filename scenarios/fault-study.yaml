@@ -31,6 +31,7 @@ faults:
   # chosen for (docs/shield.md, "Risk"); the injected faults run above and below it.
   shields: ["off", mask, mask+memory, mask+memory+confirm,
             {shield: mask+memory+risk, assume: "wind=0.05,sensor-miss=0.01", risk_delta: 0.06},
+            mask+memory+route, mask+memory+route+rta,   # route: docs/shield.md, "Route"
             mask+rta, mask+memory+rta, mask+memory+confirm+rta]
   settings: [sensor-miss=0.01, sensor-miss=0.02, sensor-miss=0.05,
              wind=0.02, wind=0.05, wind=0.1,
