@@ -23,6 +23,10 @@ navigators:               # evaluated beside the candidates (the baselines are r
   - {name: policies/ppo-lstm-8, shields: ["off", mask, mask+rta], optional: true}
   - {name: policies/ppo-lstm-16, shields: ["off", mask], optional: true}
   - {name: policies/ppo-lstm-8-masked, shields: ["off", mask], optional: true}   # mask-in-loop variant
+  # The other training seeds of the shipped PPO-LSTM-16 (same command, --seed 0 and 1): run
+  # unshielded on the paper configurations for the report's seed spread (section 4).
+  - {name: policies/seeds/ppo-lstm-16-seed0, shields: ["off"], seed_of: policies/ppo-lstm-16, optional: true}
+  - {name: policies/seeds/ppo-lstm-16-seed1, shields: ["off"], seed_of: policies/ppo-lstm-16, optional: true}
 
 paper:                    # the paper's eight configurations (Tables 1 and 2)
   episodes: 2000
@@ -31,12 +35,16 @@ paper:                    # the paper's eight configurations (Tables 1 and 2)
 suites:                   # evaluated by every navigator under each of its shield modes
   - {name: edge-cases, generate: scenarios/edge-cases.yaml}
   # Regression suites: minimal counterexamples found for the shipped policies by
-  #   assure falsify --navigator policies/ppo --size 16 --budget 30 --seed 1 --stop-after 20 \
-  #     --out scenarios/counterexamples-ppo.json
-  #   assure falsify --navigator policies/ppo-lstm-8 --size 16 --budget 40 --seed 1 --stop-after 20 \
-  #     --out scenarios/counterexamples-ppo-lstm-8.json
+  #   assure falsify --navigator policies/ppo --size 16 --budget-episodes 2000 --seed 1 \
+  #     --stop-after 20 --out scenarios/counterexamples-ppo.json
+  #   assure falsify --navigator policies/ppo-lstm-16 --size 16 --budget-episodes 12000 --seed 1 \
+  #     --stop-after 20 --out scenarios/counterexamples-ppo-lstm-16.json
+  # (counterexamples-ppo-lstm-8.json was found for an earlier PPO-LSTM-8 by
+  #   assure falsify --navigator policies/ppo-lstm-8 --size 16 --budget 40 --seed 1 --stop-after 20;
+  #  it stays a regression suite: layouts a shipped policy once failed on.)
   - {name: counterexamples-ppo, file: scenarios/counterexamples-ppo.json}
   - {name: counterexamples-ppo-lstm-8, file: scenarios/counterexamples-ppo-lstm-8.json}
+  - {name: counterexamples-ppo-lstm-16, file: scenarios/counterexamples-ppo-lstm-16.json}
 
 coverage_suite: scenarios/edge-cases.yaml   # the bins the edge-case suite must cover
 
