@@ -170,8 +170,8 @@ class AnomalyNoise(_Fault):
     def perturb_view(self, view: View, rng: np.random.Generator) -> View:
         obs = view.obs.copy()
         noisy = obs[:, 4:] + rng.normal(0.0, self.sigma, (obs.shape[0], 2))
-        scale = np.maximum(np.abs(noisy).max(axis=1, keepdims=True), 1e-9)
-        obs[:, 4:] = np.where(np.abs(noisy).max(axis=1, keepdims=True) > 0, noisy / scale, 0.0)
+        peak = np.abs(noisy).max(axis=1, keepdims=True)
+        obs[:, 4:] = np.where(peak > 0, noisy / np.maximum(peak, 1e-9), 0.0)
         return dataclasses.replace(view, obs=obs)
 
 
