@@ -1,21 +1,20 @@
-"""From stored work units to run records (assure.campaign.records)."""
+"""From stored work units to run records (assure.results.records)."""
 
 from __future__ import annotations
 
-import hashlib
-import json
 from collections import Counter
 
 import numpy as np
 
 from assure.campaign.plan import FAULT_PREFIX
-from assure.campaign.records import COUNTS, IDENTITY, Counts, RunKind, RunRecord
-from assure.campaign.risk_models import risk_options, risk_record
 from assure.campaign.store import ResultStore
 from assure.campaign.units import Unit
 from assure.evaluation.metrics import summarize
 from assure.evaluation.runner import EvalResult
+from assure.results.layout_source import RandomLayouts
+from assure.results.records import COUNTS, IDENTITY, Counts, RunKind, RunRecord
 from assure.shield.risk import risk_summary
+from assure.shield.risk_declaration import risk_options, risk_record
 
 Tags = dict[str, dict[str, tuple[str, ...]]]
 """Suite name -> layout label -> the layout's scenario tags."""
@@ -34,11 +33,12 @@ def _run_record(units: list[Unit], store: ResultStore, tags: Tags) -> RunRecord:
     columns = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
     first = units[0]
     summary = summarize(EvalResult(first.navigator, first.deterministic, columns))
-    src = dict(first.source)
+    src = first.source
+    size, k = (src.size, src.k) if isinstance(src, RandomLayouts) else (None, None)
     suite_tags = tags.get(first.suite)
     return RunRecord(
         kind=RunKind(first.kind), navigator=first.navigator, shield=first.shield,
-        fault=first.fault, suite=first.suite, size=src.get("size"), n_obstacles=src.get("k"),
+        fault=first.fault, suite=first.suite, size=size, n_obstacles=k,
         deterministic=first.deterministic,
         counts=Counts(**{k: summary[k] for k in COUNTS}),
         lengths=tuple(int(v) for v in columns["steps"]),
@@ -46,7 +46,7 @@ def _run_record(units: list[Unit], store: ResultStore, tags: Tags) -> RunRecord:
         stats={**{k: v for k, v in summary.items() if k not in COUNTS and k not in IDENTITY},
                **_risk_stats(first, columns)},
         tags_outcomes=_tags_outcomes(columns, suite_tags) if suite_tags else None,
-        layout_source=_source_digest(src),
+        layout_source=src.digest(),
         layout_labels=(tuple(str(v) for v in columns["layout"])
                        if first.kind == RunKind.SUITE else None),
         configuration=_configuration(first), risk=risk_record(first.risk),
@@ -57,9 +57,9 @@ def _configuration(unit: Unit) -> str | None:
     """Where a fault run flew: its random configuration or its suite."""
     if unit.kind != RunKind.FAULT:
         return None
-    src = dict(unit.source)
-    if src["kind"] == "random":
-        return f"{src['size']}/{src['k']}"
+    src = unit.source
+    if isinstance(src, RandomLayouts):
+        return f"{src.size}/{src.k}"
     return unit.suite.removeprefix(FAULT_PREFIX)
 
 
@@ -68,14 +68,8 @@ def _risk_stats(unit: Unit, columns: dict[str, np.ndarray]) -> dict[str, object]
     options = risk_options(unit.risk)
     if options is None:
         return {}
-    found = risk_summary(EvalResult(unit.navigator, unit.deterministic, columns), options)
+    found = risk_summary(columns, options)
     return {k: found[k] for k in ("risk_bound", "risk_excess_steps")}
-
-
-def _source_digest(source: dict) -> str:
-    """Where the layouts came from, without where a file lies (its content is in sha256)."""
-    text = json.dumps({k: v for k, v in source.items() if k != "path"}, sort_keys=True)
-    return hashlib.sha256(text.encode()).hexdigest()
 
 
 def _tags_outcomes(

@@ -12,10 +12,10 @@ from __future__ import annotations
 from dataclasses import asdict
 from typing import Any
 
-from assure.campaign.candidates import Candidate
 from assure.campaign.context import CampaignContext
 from assure.campaign.plan import paper_configs
 from assure.fileio import sha256_file
+from assure.results.candidate import Candidate
 
 
 def deployment_equivalence(ctx: CampaignContext, candidates: list[Candidate]

@@ -5,15 +5,17 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from assure.campaign.candidates import Candidate
 from assure.campaign.config import CampaignConfig, CandidateEntry, NavigatorEntry
-from assure.campaign.risk_models import missing_message, risk_record, shield_specs
-from assure.campaign.units import Unit, file_source, random_source, split
+from assure.campaign.risk_models import missing_message, shield_specs
+from assure.campaign.units import Unit, split
 from assure.errors import InputError
 from assure.fileio import sha256_file
 from assure.fingerprint import code_fingerprint
 from assure.navigators.registry import navigator_source
+from assure.results.candidate import Candidate
+from assure.results.layout_source import LayoutSource, RandomLayouts, SuiteFile
 from assure.shield.modes import ShieldMode
+from assure.shield.risk_declaration import risk_record
 
 FAULT_PREFIX = "fault-"
 """Suite names of the fault study's runs (reported under results["faults"])."""
@@ -145,11 +147,11 @@ def plan_units(
                     "fault": "none", "deterministic": cfg.deterministic,
                     "max_steps": cfg.max_steps, "code": code_fingerprint()}
             for size, k in configs:
-                src = random_source(size, k, paper_seed(cfg.seed, size, k), episodes)
+                src = RandomLayouts(size, k, paper_seed(cfg.seed, size, k), episodes)
                 run = {**base, "suite": f"paper-{size}-{k}", "source": src, "kind": "paper"}
                 units += split(run, episodes, cfg.chunk)
             for suite in [] if name in seeds else suites:  # a seed: paper configurations only
-                src = file_source(str(suite.path), suite.sha256)
+                src = SuiteFile(str(suite.path), suite.sha256)
                 units += split({**base, "suite": suite.name, "source": src},
                                suite.n_layouts, cfg.chunk)
     units += _fault_units(cfg, navigators, quick, root, suites)
@@ -175,7 +177,7 @@ class FaultLayouts:
     """The runs' suite name: ``fault-32-128`` or ``fault-edge-cases``."""
     configuration: str
     """``32/128`` or the suite's name (run records carry it)."""
-    source: tuple[tuple[str, object], ...]
+    source: LayoutSource
     n: int
     settings: list[str]
 
@@ -189,7 +191,7 @@ def fault_layouts(cfg: CampaignConfig, quick: bool,
     out = []
     for conf in study.configurations:
         n = cfg.quick.fault_episodes if quick else study.episodes_of(conf)
-        src = random_source(conf.size, conf.obstacles,
+        src = RandomLayouts(conf.size, conf.obstacles,
                             paper_seed(cfg.seed + 1, conf.size, conf.obstacles), n)
         out.append(FaultLayouts(f"{FAULT_PREFIX}{conf.size}-{conf.obstacles}", conf.name,
                                 src, n, list(study.settings)))
@@ -197,7 +199,7 @@ def fault_layouts(cfg: CampaignConfig, quick: bool,
     for name in study.suites if suites is not None else []:
         suite = by_name[name]
         out.append(FaultLayouts(f"{FAULT_PREFIX}{name}", name,
-                                file_source(str(suite.path), suite.sha256), suite.n_layouts,
+                                SuiteFile(str(suite.path), suite.sha256), suite.n_layouts,
                                 list(study.settings_on_suites)))
     return out
 

@@ -11,48 +11,23 @@ candidate, or as a mapping in a ``shields`` list::
 A campaign holds one declaration per shield mode (a run is named by its shield mode), so a
 changed assumption is a changed unit key and re-runs exactly the runs of that mode.
 
-Example:
-    >>> risk_text("sensor-miss=0.01,wind=0.05", 0.06, None)
-    'wind=0.05,sensor-miss=0.01;delta=0.06;fallback=least-risky'
-    >>> risk_record('wind=0.05,sensor-miss=0;delta=0.06;fallback=halt')
-    {'assume': 'wind=0.05,sensor-miss=0', 'delta': 0.06, 'fallback': 'halt'}
+The canonical text of a declaration and its codec are the shield's
+(assure.shield.risk_declaration); this module holds only the config's syntax.
 """
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Annotated, Literal
 
 from pydantic import BeforeValidator, field_validator, model_validator
 
 from assure.campaign.config_base import Strict
 from assure.errors import InputError
 from assure.shield.modes import ShieldField, ShieldMode
-from assure.shield.risk import DEFAULT_ASSUME, DEFAULT_DELTA, RiskOptions, parse_assume
+from assure.shield.risk import DEFAULT_ASSUME, DEFAULT_DELTA, parse_assume
+from assure.shield.risk_declaration import risk_text
 
 Fallback = Literal["least-risky", "halt"]
-
-
-def risk_text(assume: str, delta: float, fallback: str | None) -> str:
-    """The canonical declaration (what unit keys and run records hold); InputError if bad."""
-    opt = parse_assume(assume, delta, fallback or "least-risky")
-    return f"{opt.assumption};delta={opt.delta!r};fallback={opt.fallback}"
-
-
-def risk_options(text: str) -> RiskOptions | None:
-    """The risk part's options from a canonical declaration ('' : none)."""
-    if not text:
-        return None
-    record = risk_record(text)
-    return parse_assume(record["assume"], record["delta"], record["fallback"])
-
-
-def risk_record(text: str) -> dict[str, Any] | None:
-    """A canonical declaration as results.json holds it (None for '')."""
-    if not text:
-        return None
-    assume, delta, fallback = text.split(";")
-    return {"assume": assume, "delta": float(delta.removeprefix("delta=")),
-            "fallback": fallback.removeprefix("fallback=")}
 
 
 def _config_message(exc: InputError) -> str:

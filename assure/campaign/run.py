@@ -13,23 +13,22 @@ from typing import Any
 from assure.backends import get_backend
 from assure.campaign import analyses, provenance
 from assure.campaign.aggregate import collect_runs
-from assure.campaign.candidates import Candidate
 from assure.campaign.config import CampaignConfig, load_campaign
 from assure.campaign.context import CampaignContext
 from assure.campaign.equivalence import deployment_equivalence
 from assure.campaign.plan import declared_candidates, plan_units, with_candidates
 from assure.campaign.preflight import preflight
-from assure.campaign.records import RunKind
-from assure.campaign.results import CampaignResults
 from assure.campaign.safety_case import write_safety_case
 from assure.campaign.store import ResultStore
 from assure.campaign.suites import prepare_suites
 from assure.campaign.training_logs import training_logs
 from assure.campaign.units import Unit, execute
 from assure.errors import InputError
-from assure.fileio import atomic_write_json
 from assure.fingerprint import code_fingerprint
 from assure.outputs import CreatedGuard
+from assure.results.campaign_results import CampaignResults
+from assure.results.candidate import Candidate
+from assure.results.records import RunKind
 from assure.safety.evidence import CampaignEvidence
 
 Progress = Callable[[str, int, int], None]
@@ -106,7 +105,7 @@ def _run(
     candidates = [Candidate(c.policy, c.shield, c.deployment) for c in ctx.cfg.candidates]
     with _phase(progress, "equivalence"):
         equivalence = deployment_equivalence(ctx, candidates)
-    results = CampaignResults(
+    typed = CampaignResults(
         campaign=ctx.cfg.name, quick=ctx.quick,
         runs=tuple(r for r in records if r.kind is not RunKind.FAULT),
         faults=tuple(r for r in records if r.kind is RunKind.FAULT),
@@ -118,8 +117,9 @@ def _run(
         sources=provenance.sources(ctx),
         comparisons=ctx.cfg.comparisons.model_dump(mode="json"),
         equivalence=equivalence,
-    ).to_dict()
-    atomic_write_json(ctx.out_dir / "results.json", results)
+    )
+    typed.save(ctx.out_dir / "results.json")
+    results = typed.to_dict()
     with _phase(progress, "safety case"):
         evidence = write_safety_case(ctx, results, candidates, baseline)
     return CampaignOutcome(ctx.out_dir, results, evidence, list(notes), n_run)

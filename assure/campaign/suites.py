@@ -66,7 +66,5 @@ def evaluated_layouts(ctx: CampaignContext, suites: list[PreparedSuite]) -> list
         batch = sample_layouts((size, size), k, episodes, paper_seed(ctx.cfg.seed, size, k))
         layouts += batch.layouts()
     for part in fault_layouts(ctx.cfg, ctx.quick):  # random ones; the suites come below
-        src = dict(part.source)
-        layouts += sample_layouts((src["size"], src["size"]), src["k"], src["n"],
-                                  src["seed"]).layouts()
+        layouts += part.source.layouts()
     return layouts + [lay for s in suites for lay in load_suite(s.path)]

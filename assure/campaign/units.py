@@ -16,11 +16,10 @@ from typing import Any
 
 import numpy as np
 
-from assure.campaign.risk_models import risk_options
 from assure.evaluation.build import build_disturbance, build_navigator
 from assure.evaluation.runner import evaluate_layouts, run_batch
-from assure.world.sampling import sample_layouts
-from assure.world.suite import load_suite
+from assure.results.layout_source import LayoutSource, RandomLayouts, content_key
+from assure.shield.risk_declaration import risk_options
 
 
 @dataclass(frozen=True)
@@ -38,14 +37,14 @@ class Unit:
     """``none`` or a fault spec such as ``wind=0.1``."""
     suite: str
     """Run's suite name: ``paper-<size>-<k>``, a suite's name, or ``fault-<size>-<k>``."""
-    source: tuple[tuple[str, Any], ...]
+    source: LayoutSource
     """Where layouts come from: random (size, k, seed, n) or a file (path, sha256)."""
     start: int
     stop: int
     deterministic: bool
     max_steps: int
     risk: str = ""
-    """The risk part's declared model (assure.campaign.risk_models), '' without it."""
+    """The risk part's declared model (assure.shield.risk_declaration), '' without it."""
     kind: str = "suite"
     """The run's RunKind (paper, suite, fault): how it is reported, not what it computes."""
     code: str = ""
@@ -58,7 +57,7 @@ class Unit:
 
     def spec(self) -> dict[str, Any]:
         out = asdict(self)
-        out["source"] = dict(self.source)
+        out["source"] = self.source.to_dict()
         return out
 
     @property
@@ -68,7 +67,7 @@ class Unit:
         del spec["navigator_path"], spec["kind"], spec["code"]
         if not spec["risk"]:  # keys (and seeds) of units without the risk part stay as they were
             del spec["risk"]
-        spec["source"].pop("path", None)
+        spec["source"] = content_key(self.source)
         text = json.dumps(spec, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()
 
@@ -80,14 +79,6 @@ class Unit:
     @property
     def seed(self) -> int:
         return int(self.key[:8], 16)
-
-
-def random_source(size: int, k: int, seed: int, n: int) -> tuple[tuple[str, Any], ...]:
-    return (("kind", "random"), ("size", size), ("k", k), ("seed", seed), ("n", n))
-
-
-def file_source(path: str, sha256: str) -> tuple[tuple[str, Any], ...]:
-    return (("kind", "file"), ("path", path), ("sha256", sha256))
 
 
 def split(
@@ -103,10 +94,9 @@ def execute(unit: Unit) -> dict[str, np.ndarray]:
     disturbance, _ = build_disturbance(unit.fault)
     kw = {"deterministic": unit.deterministic, "max_steps": unit.max_steps,
           "disturbance": disturbance}
-    src = dict(unit.source)
-    if src["kind"] == "random":
-        layouts = sample_layouts((src["size"], src["size"]), src["k"], unit.stop, src["seed"])
-        batch = layouts.subset(slice(unit.start, unit.stop))
+    src = unit.source
+    if isinstance(src, RandomLayouts):
+        batch = src.batch(unit.stop).subset(slice(unit.start, unit.stop))
         return run_batch(navigator, batch, seed=unit.seed, **kw)
-    layouts = load_suite(src["path"])[unit.start : unit.stop]
+    layouts = src.layouts()[unit.start : unit.stop]
     return evaluate_layouts(navigator, layouts, seed=unit.seed, **kw).columns

@@ -94,7 +94,7 @@ def run(args: argparse.Namespace) -> int:
         )
     summary = summarize(result)
     if ShieldMode.parse(args.shield).has("risk"):
-        summary.update(risk_summary(result, risk))
+        summary.update(risk_summary(result.columns, risk))
     elif risk is not None:  # route alone: it prices the model, it has no delta or bound
         summary.update(risk_assume=risk.assumption)
     summary.update(navigator=args.navigator, shield=args.shield, faults=faults, seed=args.seed,

@@ -92,8 +92,8 @@ def _print_defects(defects: list[str]) -> int:
 def run_report(args: argparse.Namespace) -> int:
     """Render DIR/results.json + DIR/evidence.json to one HTML file, with summary.md and
     argument.gsn.yaml beside it."""
+    from assure.gate.release_diff import release_diff
     from assure.report.bundle import write_report_bundle
-    from assure.report.release_diff import release_diff
     from assure.safety import load_evidence
 
     check_file_target(args.out, "--out")

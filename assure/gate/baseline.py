@@ -13,11 +13,11 @@ import fnmatch
 from dataclasses import dataclass, field
 from typing import Any
 
-from assure.campaign.candidates import Candidate
-from assure.campaign.records import RunRecord
-from assure.campaign.results import CampaignResults
 from assure.gate.layout_regressions import LayoutRegression, layout_regressions
 from assure.gate.noninferiority import Comparison, RunPair, compare_runs
+from assure.results.campaign_results import CampaignResults
+from assure.results.candidate import Candidate
+from assure.results.records import RunRecord
 
 RunKey = tuple[str, str, str]
 

@@ -10,14 +10,14 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from assure.campaign.candidates import Candidate
-from assure.campaign.results import CampaignResults
-from assure.campaign.safety_case import judge_candidates
 from assure.errors import InputError
 from assure.fileio import input_path
 from assure.gate.baseline import BaselineVerdict, compare_with_baseline
 from assure.gate.integrity import forged_results, stale_inputs
+from assure.results.campaign_results import CampaignResults
+from assure.results.candidate import Candidate
 from assure.safety import load_evidence, load_requirements
+from assure.safety.case import judge_candidates
 from assure.safety.evidence import CampaignEvidence, EvidenceSet, RequirementVerdict
 
 

@@ -12,10 +12,10 @@ from __future__ import annotations
 from collections import Counter
 from pathlib import Path
 
-from assure.campaign.records import RunRecord
-from assure.campaign.results import CampaignResults
 from assure.fileio import input_path, sha256_file
 from assure.fingerprint import code_fingerprint
+from assure.results.campaign_results import CampaignResults
+from assure.results.records import RunRecord
 from assure.safety.evidence import CampaignEvidence
 
 SUITE_PREFIX = "suite:"

@@ -47,6 +47,7 @@ def release(
 def _verify(candidate: Path) -> None:
     """The policy loads with every hash checked (never unpickling anything) and keeps the
     navigator contract (assure.navigators.contract)."""
+    import assure.training  # noqa: F401  (registers the policy-folder loader)
     from assure.navigators.registry import make_navigator
 
     make_navigator(str(candidate))

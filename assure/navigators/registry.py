@@ -27,8 +27,10 @@ BASELINES: dict[str, Callable[[], Navigator]] = {
 }
 """The hand-written navigators (checked by the test suite, not at every load)."""
 
-POLICY_LOADER = "assure.training.artifact"
-"""Module whose ``load_navigator(path)`` turns a policy folder into a Navigator."""
+PolicyLoader = Callable[[Path], Navigator]
+_policy_loaders: list[PolicyLoader] = []
+"""Loaders of policy folders, registered by the package that writes them (assure.training
+registers its own on import): navigators/ sits below training/ and never imports it."""
 ONNX_SUFFIX = ".onnx"
 
 
@@ -78,16 +80,18 @@ def navigator_source(name: str, root: Path) -> tuple[str, str] | None:
     return None
 
 
+def register_policy_loader(loader: PolicyLoader) -> None:
+    """Make ``loader(path)`` the way policy folders (a ``manifest.json``) are loaded."""
+    if loader not in _policy_loaders:
+        _policy_loaders.append(loader)
+
+
 def load_policy_folder(path: Path) -> Navigator:
     """The policy in ``path`` (hashes checked by the loader), not yet contract-checked."""
-    import importlib
-
-    import torch
-
-    # The policies are tiny: one thread is faster than several, and leaves the other
-    # cores to parallel workers.
-    torch.set_num_threads(1)
-    return importlib.import_module(POLICY_LOADER).load_navigator(path)
+    if not _policy_loaders:
+        raise InputError(f"{path}: a policy folder, but no policy loader is registered; "
+                         "import assure.training (it registers the loader)")
+    return _policy_loaders[-1](path)
 
 
 def checked(navigator: Navigator) -> Navigator:

@@ -9,8 +9,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from assure.gate.release_diff import ReleaseDiff
 from assure.report.html_report import render_report
-from assure.report.release_diff import ReleaseDiff
 from assure.report.summary import write_summary
 from assure.safety.evidence import CampaignEvidence
 from assure.safety.ffa import Ffa

@@ -10,6 +10,7 @@ from typing import Any
 import jinja2
 
 from assure.fileio import PACKAGE_INPUT, atomic_write_text
+from assure.gate.release_diff import ReleaseDiff
 from assure.report import coverage_view, plots, release_diff, seed_view, tables
 from assure.report.claims import claim_sentence
 from assure.report.drawings import argument_svg
@@ -34,7 +35,7 @@ def _environment() -> jinja2.Environment:
 def build_context(
     results: dict[str, Any], campaign: CampaignEvidence | EvidenceSet | None, ffa: Ffa,
     requirements: RequirementSet, root: str | Path = ".",
-    diff: release_diff.ReleaseDiff | None = None,
+    diff: ReleaseDiff | None = None,
 ) -> dict[str, Any]:
     """Everything the template shows; each section is None/empty when its input is missing.
 
@@ -171,7 +172,7 @@ def render_html(context: dict[str, Any]) -> str:
 def render_report(
     results: dict[str, Any], evidence: CampaignEvidence | EvidenceSet | None, ffa: Ffa,
     requirements: RequirementSet, out_path: str | Path, root: str | Path = ".",
-    diff: release_diff.ReleaseDiff | None = None,
+    diff: ReleaseDiff | None = None,
 ) -> Path:
     """Render the report and write it atomically to ``out_path``."""
     html = render_html(build_context(results, evidence, ffa, requirements, root, diff))

@@ -10,7 +10,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from assure.fileio import atomic_write_text
-from assure.report.release_diff import ReleaseDiff, run_row
+from assure.gate.release_diff import ReleaseDiff
+from assure.report.release_diff import run_row
 from assure.safety.evidence import CampaignEvidence, EvidenceSet
 
 

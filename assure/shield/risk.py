@@ -23,15 +23,13 @@ does not cover.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Literal
+from typing import Any, Literal
 
 import numpy as np
 
 from assure.errors import InputError
-
-if TYPE_CHECKING:
-    from assure.evaluation.runner import EvalResult
 
 ASSUMABLE = ("wind", "sensor-miss")
 """Disturbances the risk part can assume."""
@@ -145,10 +143,11 @@ def episode_bound(delta: float, lengths: np.ndarray) -> float:
     return float(np.mean(1.0 - (1.0 - delta) ** lengths))
 
 
-def risk_summary(result: EvalResult, opt: RiskOptions) -> dict[str, Any]:
+def risk_summary(columns: Mapping[str, np.ndarray], opt: RiskOptions) -> dict[str, Any]:
     """The risk part's figures beside the measured rate: its model, delta, the analytic
-    bound at the episodes' lengths and the steps that bound does not cover."""
-    c = result.columns
+    bound at the episodes' lengths (an evaluation's ``steps`` column) and the steps that
+    bound does not cover."""
+    c = columns
     excess = int(c["risk_excess_steps"].sum()) if "risk_excess_steps" in c else 0
     return {"risk_assume": opt.assumption, "risk_delta": opt.delta,
             "risk_fallback": opt.fallback, "risk_bound": episode_bound(opt.delta, c["steps"]),

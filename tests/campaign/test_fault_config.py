@@ -141,8 +141,8 @@ def test_cli_candidate_with_the_risk_part_needs_a_declared_model(
 
 
 def test_a_risk_candidate_flies_and_records_its_declared_model(tmp_path: Path) -> None:
-    from assure.campaign.candidates import Candidate
     from assure.campaign.plan import declared_candidates
+    from assure.results.candidate import Candidate
 
     cfg = load_campaign(_write(tmp_path, {"shields": ["off"]}, candidates=[
         {"policy": "policies/p", "shield": "mask+risk", "assume": "wind=0.02",
@@ -162,8 +162,8 @@ def test_the_declared_model_is_the_one_the_shield_flies(tmp_path: Path) -> None:
     # Not only recorded: a unit under a windier assumption masks more moves.
     from dataclasses import replace
 
-    from assure.campaign.risk_models import risk_text
     from assure.campaign.units import execute
+    from assure.shield.risk_declaration import risk_text
 
     (unit,) = [u for u in _fault_units(tmp_path, shields=[RISK], settings=["wind=0.1"])
                if u.suite == "fault-8-10" and u.fault == "none"][:1]

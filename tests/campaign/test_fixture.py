@@ -18,7 +18,9 @@ model (``risk`` on its runs, with ``risk_bound``); every fault run says where it
 (``configuration``); REQ-007/008/009/016 select the 32/128 study runs by name, so the
 requirements file's hash changed. The runs that were there before are unchanged. A
 structural change that alters any result or verdict shows up here; a deliberate one
-rewrites the expected files and says why.
+rewrites the expected files and says why. The results contract (issue 22) moved the types
+into assure/results/ and added one thing only: results.json's ``format`` marker, checked
+apart here; the rest of both files is as it was.
 """
 
 import json
@@ -26,6 +28,7 @@ import sys
 from pathlib import Path
 
 from assure.campaign.run import run_campaign
+from assure.results import RESULTS_FORMAT
 
 sys.path.insert(0, str(Path(__file__).parent))
 from fixture_norm import normalised  # noqa: E402
@@ -38,4 +41,6 @@ def test_small_campaign_matches_the_stored_fixture(tmp_path):
     for name in ("results.json", "evidence.json"):
         expected = json.loads((FIXTURE / "expected" / name).read_text(encoding="utf-8"))
         got = normalised(tmp_path / "out" / name, FIXTURE)
+        if name == "results.json":
+            assert got.pop("format") == RESULTS_FORMAT
         assert got == expected, name

@@ -4,10 +4,11 @@ from pathlib import Path
 import jsonschema
 import pytest
 
-from assure.campaign.records import RunKind, RunRecord
-from assure.campaign.results import CampaignResults
 from assure.campaign.run import run_campaign
 from assure.errors import InputError
+from assure.results import RESULTS_FORMAT
+from assure.results.campaign_results import CampaignResults
+from assure.results.records import RunKind, RunRecord
 
 SCHEMA = json.loads((Path(__file__).parents[2] / "docs" / "results.schema.json").read_text())
 FIXTURE = Path(__file__).parent / "fixtures" / "small" / "campaign.yaml"
@@ -46,6 +47,18 @@ def test_a_run_that_breaks_the_format_is_refused(results):
         RunRecord.from_dict({**run, "kind": "other"})
     with pytest.raises(jsonschema.ValidationError):
         jsonschema.validate({**results, "runs": [{**run, "kind": "other"}]}, SCHEMA)
+
+
+def test_results_without_the_format_marker_are_refused_in_one_line(results, tmp_path):
+    """An older results.json (written before the marker) or another format is not read."""
+    older = tmp_path / "results.json"
+    older.write_text(json.dumps({k: v for k, v in results.items() if k != "format"}))
+    with pytest.raises(InputError, match="no format marker .*re-run the campaign") as caught:
+        CampaignResults.load(older)
+    assert "\n" not in str(caught.value)
+    with pytest.raises(InputError, match="format 'assure-results/0'"):
+        CampaignResults.from_dict({**results, "format": "assure-results/0"})
+    assert results["format"] == RESULTS_FORMAT
 
 
 def test_a_fault_run_filed_as_a_paper_run_is_refused(results):

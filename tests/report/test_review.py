@@ -13,7 +13,7 @@ import yaml
 import assure
 from assure.commands.campaign import ProgressLines
 from assure.gate import run_gate
-from assure.report.release_diff import release_diff
+from assure.gate.release_diff import release_diff
 from assure.report.safety_view import anchor
 from assure.safety import load_evidence, load_requirements
 from assure.safety.gsn import gsn_key

@@ -1,8 +1,9 @@
-"""Candidates: what would fly, a policy plus the shield it is deployed behind.
+"""The candidate: what would fly, a policy plus the shield it is deployed behind.
 
 The release unit of the safety case. Every required requirement is judged per candidate on
 that candidate's own runs (its policy behind its shield, and the policy on its own);
-baselines such as the heuristic and the planner are references, never candidates.
+baselines such as the heuristic and the planner are references, never candidates. This is
+the one runtime form; the campaign config's syntax for it is assure.campaign.config's.
 
 Example:
     >>> c = Candidate.parse("policies/ppo-lstm-8@rta+mask")
@@ -17,10 +18,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from assure.campaign.risk_models import risk_record, risk_text
 from assure.errors import InputError
 from assure.navigators.registry import BASELINES
 from assure.shield.modes import ShieldMode
+from assure.shield.risk_declaration import risk_record, risk_text
 
 DEFAULT_SHIELD = ShieldMode.parse("mask+rta")
 """The deployment a candidate gets when none is named: the mask and runtime assurance."""
@@ -35,7 +36,7 @@ class Candidate:
     deployment: str | None = None
     """The artifact that flies (an .onnx exported from the policy), when not the policy."""
     risk: str = ""
-    """The risk part's declared model (assure.campaign.risk_models), '' without it."""
+    """The risk part's declared model (assure.shield.risk_declaration), '' without it."""
 
     def __post_init__(self) -> None:
         if self.policy in BASELINES:
@@ -73,28 +74,3 @@ class Candidate:
                    str(deployment) if deployment else None,
                    risk_text(str(risk.get("assume")), risk.get("delta"), risk.get("fallback"))
                    if isinstance(risk, dict) else "")
-
-
-def candidate_view(results: dict[str, Any], candidate: Candidate) -> dict[str, Any]:
-    """The results as one candidate's case: its runs, its falsification, its training set."""
-    fals = results.get("falsification")
-    if isinstance(fals, dict):
-        runs = [r for r in fals.get("runs") or [] if r.get("navigator") == candidate.policy]
-        fals = {**fals, "runs": runs,
-                "counterexamples": [c for r in runs for c in r.get("counterexamples") or []]}
-    distinct = results.get("distinctness")
-    if isinstance(distinct, dict):
-        own = f"{candidate.policy}/"
-        distinct = {k: v for k, v in distinct.items() if k.startswith(own)} or None
-    return {
-        **results,
-        "candidate": candidate.to_dict(),
-        "runs": [r for r in results.get("runs") or [] if candidate.owns(r)],
-        "faults": [r for r in results.get("faults") or [] if candidate.owns(r)],
-        "falsification": fals,
-        "distinctness": distinct,
-        "training": [t for t in results.get("training") or []
-                     if t.get("policy") == candidate.policy],
-        "equivalence": {k: v for k, v in (results.get("equivalence") or {}).items()
-                        if k == candidate.name} or None,
-    }

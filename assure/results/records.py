@@ -23,9 +23,6 @@ from typing import Any
 
 from assure.errors import InputError
 
-RESULTS_FORMAT = "assure-results/1"
-"""What results.json says it is (docs/results.schema.json)."""
-
 
 class RunKind(StrEnum):
     """Where a run's layouts came from, and so which part of the case it serves."""

@@ -1,7 +1,9 @@
 """The campaign's results as one frozen value; results.json is its ``to_dict()``.
 
-The format is docs/results.schema.json. ``CampaignResults.load`` reads a results.json back
-and refuses one that is not this format (the gate re-derives verdicts from it).
+The format is docs/results.schema.json, named by the file's ``format`` marker
+(:data:`RESULTS_FORMAT`). ``CampaignResults.save`` writes it; ``CampaignResults.load`` reads
+it back and refuses a file of another format, or of none (one written before the marker),
+since the gate re-derives verdicts from it.
 """
 
 from __future__ import annotations
@@ -11,8 +13,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from assure.campaign.records import RunKind, RunRecord
 from assure.errors import InputError
+from assure.fileio import atomic_write_json
+from assure.results.records import RunKind, RunRecord
+
+RESULTS_FORMAT = "assure-results/1"
+"""What results.json says it is (docs/results.schema.json); a reader refuses any other."""
 
 
 @dataclass(frozen=True)
@@ -47,7 +53,7 @@ class CampaignResults:
 
     def to_dict(self) -> dict[str, Any]:
         return {
-            "campaign": self.campaign, "quick": self.quick,
+            "format": RESULTS_FORMAT, "campaign": self.campaign, "quick": self.quick,
             "runs": [r.to_dict() for r in self.runs],
             "faults": [r.to_dict() for r in self.faults],
             "notes": list(self.notes), "coverage": self.coverage,
@@ -62,6 +68,7 @@ class CampaignResults:
     def from_dict(cls, data: dict[str, Any], where: str = "results.json") -> CampaignResults:
         if not isinstance(data, dict):
             raise InputError(f"{where}: not a results object; re-run the campaign")
+        _check_format(data.get("format"), where)
         missing = [k for k in ("campaign", "runs", "faults", "inputs") if k not in data]
         if missing:
             raise InputError(f"{where}: lacks {', '.join(missing)}: an older format or not "
@@ -81,6 +88,10 @@ class CampaignResults:
                    str(data.get("code_fingerprint", "")), data.get("sources"),
                    data.get("comparisons"), data.get("equivalence"))
 
+    def save(self, path: str | Path) -> None:
+        """Write results.json atomically (a temp file renamed into place)."""
+        atomic_write_json(path, self.to_dict())
+
     @classmethod
     def load(cls, path: str | Path) -> CampaignResults:
         """Read a results.json; a missing, unreadable or malformed file is an InputError."""
@@ -92,6 +103,15 @@ class CampaignResults:
         except json.JSONDecodeError as exc:
             raise InputError(f"{path}: not valid JSON (line {exc.lineno})") from None
         return cls.from_dict(data, str(path))
+
+
+def _check_format(marker: Any, where: str) -> None:
+    if marker is None:
+        raise InputError(f"{where}: no format marker (written by an older assure); re-run "
+                         "the campaign")
+    if marker != RESULTS_FORMAT:
+        raise InputError(f"{where}: format {marker!r}, not {RESULTS_FORMAT!r}; re-run the "
+                         "campaign with this assure")
 
 
 def _one_run_each(runs: tuple[RunRecord, ...], where: str) -> None:
