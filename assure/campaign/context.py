@@ -12,6 +12,7 @@ from typing import Any
 from assure.campaign.config import CampaignConfig
 from assure.campaign.store import ResultStore
 from assure.fingerprint import code_fingerprint
+from assure.results.candidate import Candidate
 from assure.safety import default_ffa_path, default_requirements_path
 
 
@@ -28,6 +29,8 @@ class CampaignContext:
     store: ResultStore
     quick: bool = False
     """A smoke run: the config's ``quick`` overrides apply."""
+    candidates: tuple[Candidate, ...] = ()
+    """The candidates judged, as declared (with their risk declarations), in config order."""
 
     def cached(self, phase: str, inputs: Any, compute: Callable[[], Any]) -> Any:
         """``compute()``'s JSON value, stored under the phase, its inputs and the code.

@@ -6,7 +6,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from assure.campaign.config import CampaignConfig, CandidateEntry, NavigatorEntry
-from assure.campaign.risk_models import missing_message, shield_specs
+from assure.campaign.risk_models import ShieldSpec, missing_message, shield_specs
 from assure.campaign.units import Unit, split
 from assure.errors import InputError
 from assure.fileio import sha256_file
@@ -102,11 +102,11 @@ def with_candidates(cfg: CampaignConfig, root: Path, candidates: list[Candidate]
         i = next((i for i, e in enumerate(navigators) if e.name.rstrip("/") == cand.policy),
                  None)
         if i is None:
-            navigators.append(NavigatorEntry(name=cand.policy, shields=shield_specs(want)))
+            navigators.append(NavigatorEntry(name=cand.policy, shields=_specs(want, cand)))
             continue
         have = list(navigators[i].modes)
         navigators[i] = NavigatorEntry(name=cand.policy, optional=False, shields=[
-            *navigators[i].shields, *shield_specs([s for s in want if s not in have])])
+            *navigators[i].shields, *_specs([s for s in want if s not in have], cand)])
     entries = [CandidateEntry(policy=c.policy, shield=c.shield, deployment=c.deployment,
                               **_declaration(c.risk)) for c in candidates]
     update: dict = {"navigators": navigators, "candidates": entries}
@@ -115,6 +115,13 @@ def with_candidates(cfg: CampaignConfig, root: Path, candidates: list[Candidate]
                                     *(c.policy for c in candidates)]))
         update["falsification"] = cfg.falsification.model_copy(update={"navigators": names})
     return cfg.model_copy(update=update)
+
+
+def _specs(modes: list[ShieldMode], cand: Candidate) -> list[ShieldSpec]:
+    """The modes as a navigator's shield list; the candidate's own shield carries its risk
+    declaration (a risk mode without one is refused by the config's validation)."""
+    return [ShieldSpec(shield=m, **_declaration(cand.risk)) if m == cand.shield and cand.risk
+            else shield_specs([m])[0] for m in modes]
 
 
 def _declaration(risk: str) -> dict[str, object]:

@@ -27,7 +27,6 @@ from assure.errors import InputError
 from assure.fingerprint import code_fingerprint
 from assure.outputs import CreatedGuard
 from assure.results.campaign_results import CampaignResults
-from assure.results.candidate import Candidate
 from assure.results.records import RunKind
 from assure.safety.evidence import CampaignEvidence
 
@@ -68,7 +67,8 @@ def run_campaign(
     config_path = Path(config_path)
     cfg = load_campaign(config_path)
     root = (config_path.parent / cfg.root).resolve()
-    cfg = with_candidates(cfg, root, declared_candidates(cfg, candidates))
+    declared = declared_candidates(cfg, candidates)
+    cfg = with_candidates(cfg, root, declared)
     out_dir = Path(out) if out is not None else root / cfg.output
     preflight(cfg, root, out_dir, backend, workers)
     # A run refused after this point (a bad suite file, say) removes what it created.
@@ -80,7 +80,8 @@ def run_campaign(
                     f"--out {out_dir}: holds results of another campaign (or of a --quick "
                     "run); choose another --out or delete the folder"
                 )
-            ctx = CampaignContext(cfg, config_path, root, out_dir, store, quick)
+            ctx = CampaignContext(cfg, config_path, root, out_dir, store, quick,
+                                  tuple(declared))
             return _run(ctx, backend, workers, progress, baseline)
         finally:
             store.close()
@@ -102,7 +103,7 @@ def _run(
     with _phase(progress, "falsification"):
         falsify = analyses.falsification(ctx)
     notes = (*plan_notes, *cover.notes, *distinct.notes, *falsify.notes)
-    candidates = [Candidate(c.policy, c.shield, c.deployment) for c in ctx.cfg.candidates]
+    candidates = list(ctx.candidates)
     with _phase(progress, "equivalence"):
         equivalence = deployment_equivalence(ctx, candidates)
     typed = CampaignResults(
