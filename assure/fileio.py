@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import hashlib
-import json
 import os
 import tempfile
 from pathlib import Path
 from typing import Any
+
+from assure import strict_json
 
 
 def _umask() -> int:
@@ -57,8 +58,9 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> Path:
 
 
 def atomic_write_json(path: str | os.PathLike[str], obj: Any, indent: int | None = 2) -> Path:
-    """Atomically write ``obj`` as JSON (keys sorted, so output is reproducible)."""
-    return atomic_write_text(path, json.dumps(obj, indent=indent, sort_keys=True) + "\n")
+    """Atomically write ``obj`` as strict JSON (assure.strict_json: NaN and Infinity as
+    null), keys sorted, so output is reproducible."""
+    return atomic_write_text(path, strict_json.dumps(obj, indent=indent, sort_keys=True) + "\n")
 
 
 def read_input_text(path: str | os.PathLike[str], what: str = "file") -> str:

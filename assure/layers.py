@@ -13,7 +13,7 @@ from __future__ import annotations
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("errors", "layers"),
     ("limits",),
-    ("inputs",),
+    ("inputs", "strict_json"),
     ("fileio", "outputs", "fingerprint", "backends", "data"),
     ("world",),
     ("navigators",),

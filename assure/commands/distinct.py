@@ -6,9 +6,8 @@ Exit code 0 when distinct within the thresholds, 1 when not, 2 on bad input.
 from __future__ import annotations
 
 import argparse
-import json
 
-from assure import limits
+from assure import limits, strict_json
 from assure.distinct import DistinctnessReport, DistinctOptions, DistinctThresholds, check_distinct
 from assure.errors import InputError
 from assure.fileio import atomic_write_json
@@ -54,7 +53,7 @@ def _run(args: argparse.Namespace) -> int:
     report = check_distinct(args.train, test, thresholds, limit=args.limit, options=options)
     if args.out:
         atomic_write_json(args.out, report.to_dict())
-    print(json.dumps(report.to_dict(), indent=2) if args.json else _text(report))
+    print(strict_json.dumps(report.to_dict(), indent=2) if args.json else _text(report))
     return 0 if report.passed else 1
 
 

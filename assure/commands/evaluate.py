@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import json
+import math
 from pathlib import Path
 from typing import Any
 
-from assure import limits
+from assure import limits, strict_json
 from assure.errors import InputError
 from assure.evaluation.build import (
     build_disturbance,
@@ -93,6 +93,9 @@ def run(args: argparse.Namespace) -> int:
             navigator, args.size, args.obstacles, args.episodes, args.seed, **kw
         )
     summary = summarize(result)
+    if math.isnan(summary["spl"]):  # strict JSON has no NaN: null, and why
+        summary.update(spl=None, spl_undefined="no solvable layout: SPL averages over "
+                       "solvable episodes only")
     if ShieldMode.parse(args.shield).has("risk"):
         summary.update(risk_summary(result.columns, risk))
     elif risk is not None:  # route alone: it prices the model, it has no delta or bound
@@ -101,9 +104,9 @@ def run(args: argparse.Namespace) -> int:
                    max_steps=args.max_steps, suite=args.suite, size=args.size,
                    n_obstacles=args.obstacles)
     if args.records:
-        lines = "".join(json.dumps(r) + "\n" for r in result.records())
+        lines = "".join(strict_json.dumps(r) + "\n" for r in result.records())
         atomic_write_text(Path(args.records), lines)
-    print(json.dumps(summary, sort_keys=True) if args.json else _text(summary))
+    print(strict_json.dumps(summary, sort_keys=True) if args.json else _text(summary))
     return 0
 
 
@@ -115,7 +118,8 @@ def _text(s: dict[str, Any]) -> str:
         f"  successes {s['successes']}  collisions {s['collisions']}  timeouts {s['timeouts']}"
         f"  halted {s['halted']}  (solvable {s['solvable']})",
         f"  mean reward {s['mean_reward']:.3f}  mean length {s['mean_length']:.1f}"
-        f"  median {s['median_length']:.0f}  SPL {s['spl']:.3f}",
+        f"  median {s['median_length']:.0f}  SPL "
+        + ("undefined (no solvable layout)" if s["spl"] is None else f"{s['spl']:.3f}"),
         *_risk_text(s),
     ])
 

@@ -8,10 +8,9 @@ turns a stable-baselines3 / sb3-contrib zip into a policy folder, never unpickli
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
-from assure import limits
+from assure import limits, strict_json
 from assure.errors import CheckFailed, InputError
 from assure.fileio import atomic_write_json
 from assure.outputs import CreatedGuard, check_dir_target, check_file_target
@@ -109,7 +108,7 @@ def run_equivalence(args: argparse.Namespace) -> int:
     found = equivalence_evidence(args.policy, args.model, options)
     if args.out:
         atomic_write_json(args.out, found)
-    print(json.dumps(found, sort_keys=True) if args.json else _text(found))
+    print(strict_json.dumps(found, sort_keys=True) if args.json else _text(found))
     return 0 if found["equivalent"] else CheckFailed.exit_code
 
 

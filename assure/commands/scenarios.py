@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from assure import limits
+from assure import limits, strict_json
 from assure.errors import InputError
 from assure.fileio import atomic_write_json
 from assure.outputs import CreatedGuard, check_dir_target, check_file_target
@@ -96,7 +95,7 @@ def run_coverage(args: argparse.Namespace) -> int:
         out = report.to_dict()
         if args.fill_gaps:
             out["filled"] = len(added)
-        print(json.dumps(out, indent=2))
+        print(strict_json.dumps(out, indent=2))
         return 0
     print(f"{report.n_layouts} layouts, {len(report.covered)}/{len(report.counts)} bins covered "
           f"({report.percent:.1f}%)")
@@ -127,7 +126,8 @@ def run_falsify(args: argparse.Namespace) -> int:
         if args.pictures:
             save_pictures(result.counterexamples, args.pictures)
     if args.json:
-        print(json.dumps({k: v for k, v in summary.items() if k != "counterexamples"}, indent=2))
+        shown = {k: v for k, v in summary.items() if k != "counterexamples"}
+        print(strict_json.dumps(shown, indent=2))
         return 0
     small = result.smallest
     print(f"{navigator.name}: {len(result.counterexamples)} distinct minimal counterexamples "

@@ -36,8 +36,19 @@ from fixture_norm import normalised  # noqa: E402
 FIXTURE = Path(__file__).parent / "fixtures" / "small"
 
 
+def _strict(text: str) -> object:
+    def refuse(name: str) -> None:
+        raise ValueError(f"not JSON (RFC 8259): {name}")
+
+    return json.loads(text, parse_constant=refuse)
+
+
 def test_small_campaign_matches_the_stored_fixture(tmp_path):
     run_campaign(FIXTURE / "campaign.yaml", out=tmp_path / "out")
+    written = sorted((tmp_path / "out").rglob("*.json"))
+    assert {p.name for p in written} >= {"results.json", "evidence.json"}
+    for path in written:  # every JSON file the campaign writes is strict JSON
+        _strict(path.read_text(encoding="utf-8"))
     for name in ("results.json", "evidence.json"):
         expected = json.loads((FIXTURE / "expected" / name).read_text(encoding="utf-8"))
         got = normalised(tmp_path / "out" / name, FIXTURE)
