@@ -116,6 +116,9 @@ def run_gate(
     stale = stale_inputs(folder.path, root, folder.results.inputs,
                          folder.evidence.code_fingerprint)
     case = rederived.case(cand.name)
+    if case is None:  # judge_candidates makes a case for every candidate the results name
+        raise InputError(f"{folder.path}: no case for candidate {cand.name} could be derived; "
+                         "re-run the campaign")
     versus = None
     if base is not None:
         versus = compare_with_baseline(folder.results, cand, base.results,

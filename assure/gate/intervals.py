@@ -106,7 +106,7 @@ def _phi(table: PairedTable) -> float:
     margins = (table.candidate, n - table.candidate, table.baseline, n - table.baseline)
     if min(margins) == 0:
         return 0.0
-    cross = table.both * table.neither - table.gained * table.lost
+    cross: float = table.both * table.neither - table.gained * table.lost
     if cross > n / 2:
         cross -= n / 2
     elif cross >= 0:

@@ -7,6 +7,7 @@ could not be run): CI tools keep the two apart.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -14,7 +15,8 @@ from assure.fileio import atomic_write_bytes
 from assure.safety.evidence import CampaignEvidence, EvidenceSet
 
 
-def junit_xml(evidence: CampaignEvidence | EvidenceSet, extra: list[ET.Element] = ()) -> bytes:
+def junit_xml(evidence: CampaignEvidence | EvidenceSet,
+              extra: Sequence[ET.Element] = ()) -> bytes:
     """The safety case as JUnit: a suite per candidate (and any ``extra`` suites)."""
     cases = evidence.cases if isinstance(evidence, CampaignEvidence) else (evidence,)
     root = ET.Element("testsuites")
@@ -77,5 +79,5 @@ def gate_suite(result: Any) -> ET.Element:
 
 
 def write_junit(path: str | Path, evidence: CampaignEvidence | EvidenceSet,
-                extra: list[ET.Element] = ()) -> Path:
+                extra: Sequence[ET.Element] = ()) -> Path:
     return atomic_write_bytes(path, junit_xml(evidence, extra))

@@ -116,7 +116,7 @@ class Comparison:
     def sentence(self) -> str:
         """One line for people: the run, the verdict and the bound against the margin."""
         head = f"{_label(self.key)}: {self.status.value}"
-        if self.candidate is None:
+        if self.candidate is None or self.lower is None:
             return f"{head}: the baseline ran it ({self.baseline}), the candidate did not"
         extra = f" ({self.table.lost} lost, {self.table.gained} gained)" if self.table else ""
         return (f"{head}: success {self.candidate} against {self.baseline}{extra}; "
@@ -146,8 +146,8 @@ def compare_runs(pairs: Sequence[RunPair], alpha: float = 0.05) -> list[Comparis
     for rank, i in enumerate(order):
         if not failed:
             level = alpha / (len(tests) - rank)
-        out[i] = tests[i].judge(level)
-        failed = failed or not out[i].passes
+        verdict = out[i] = tests[i].judge(level)
+        failed = failed or not verdict.passes
     return [c for c in out if c is not None]
 
 
@@ -191,7 +191,8 @@ class _Test:
         if pair.candidate is None:
             return cls(pair, None, base, None, False, 1.0)
         cand = _counts(pair.candidate)
-        table = PairedTable.of(pair.candidate, pair.baseline) if pair.paired else None
+        table = (PairedTable.of(_per_episode(pair.candidate), _per_episode(pair.baseline))
+                 if pair.paired else None)
         test = cls(pair, cand, base, table, True, 1.0)
         big = min(cand.episodes, base.episodes) >= pair.min_episodes
         if not (big and test.identical().bound(alpha) > -pair.margin):
@@ -211,13 +212,20 @@ class _Test:
     def _lower(self, z: float) -> float:
         if self.table is not None:
             return paired_limits(self.table, z)[0]
-        c, b = self.candidate, self.baseline
+        c, b = self._candidate, self.baseline
         return unpaired_limits(c.successes, c.episodes, b.successes, b.episodes, z)[0]
+
+    @property
+    def _candidate(self) -> Counts:
+        """The candidate's counts; ``of`` and ``judge`` deal with a missing one first."""
+        if self.candidate is None:
+            raise InputError(f"{_label(self.pair.key)}: no candidate run to bound")
+        return self.candidate
 
     def identical(self) -> _Test:
         """The same run with a candidate that did exactly what the baseline did (unpaired:
         the baseline's rate on the candidate's number of episodes)."""
-        b, n = self.baseline, self.candidate.episodes
+        b, n = self.baseline, self._candidate.episodes
         if self.table is not None:
             table = PairedTable(b.successes, 0, 0, b.episodes - b.successes)
             return replace(self, table=table, candidate=b)
@@ -269,9 +277,11 @@ def _check_pair(pair: RunPair) -> None:
         raise InputError(f"{name}: min_episodes {pair.min_episodes!r} must be at least 1")
     for side, outcomes in (("baseline", pair.baseline), ("candidate", pair.candidate)):
         _check_outcomes(name, side, outcomes, pair.paired)
-    if pair.paired and pair.candidate is not None and len(pair.candidate) != len(pair.baseline):
-        raise InputError(f"{name}: paired runs need the same episodes, got "
-                         f"{len(pair.candidate)} and {len(pair.baseline)}; compare unpaired")
+    if pair.paired and pair.candidate is not None:
+        mine, theirs = len(_per_episode(pair.candidate)), len(_per_episode(pair.baseline))
+        if mine != theirs:
+            raise InputError(f"{name}: paired runs need the same episodes, got {mine} and "
+                             f"{theirs}; compare unpaired")
 
 
 def _check_outcomes(name: str, side: str, outcomes: Outcomes | None, paired: bool) -> None:
@@ -288,6 +298,14 @@ def _check_outcomes(name: str, side: str, outcomes: Outcomes | None, paired: boo
                              f"episodes and at least one episode")
     elif len(outcomes) < 1:
         raise InputError(f"{name}: the {side} has no episodes")
+
+
+def _per_episode(outcomes: Outcomes) -> Sequence[bool]:
+    """Per-episode outcomes (what a paired comparison needs); counts alone are refused."""
+    if isinstance(outcomes, Counts):
+        raise InputError(f"a paired comparison needs per-episode outcomes, not counts "
+                         f"({outcomes}); compare unpaired")
+    return outcomes
 
 
 def _label(key: Hashable) -> str:

@@ -72,5 +72,15 @@ class Candidate:
         deployment, risk = data.get("deployment"), data.get("risk")
         return cls(str(data["policy"]), ShieldMode.parse(str(data["shield"])),
                    str(deployment) if deployment else None,
-                   risk_text(str(risk.get("assume")), risk.get("delta"), risk.get("fallback"))
-                   if isinstance(risk, dict) else "")
+                   _risk_text(risk) if risk is not None else "")
+
+
+def _risk_text(record: Any) -> str:
+    """The canonical declaration of a recorded one (``assume``, ``delta``, ``fallback``)."""
+    if not (isinstance(record, dict) and isinstance(record.get("assume"), str)
+            and isinstance(record.get("delta"), int | float)):
+        raise InputError(f"candidate field 'risk' = {record!r}: must hold assume and delta; "
+                         "re-run the campaign")
+    fallback = record.get("fallback")
+    return risk_text(record["assume"], float(record["delta"]),
+                     fallback if isinstance(fallback, str) else None)

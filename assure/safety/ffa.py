@@ -8,7 +8,7 @@ worst credible effect is a hazard (or none), and hazardous deviations yield requ
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 from pydantic import Field
 
@@ -17,7 +17,7 @@ from assure.safety.marked_yaml import load_marked
 from assure.safety.schema import Strict, fail, validate
 
 Guideword = Literal["not provided", "provided when not required", "provided incorrectly"]
-GUIDEWORDS: tuple[str, ...] = ("not provided", "provided when not required", "provided incorrectly")
+GUIDEWORDS: tuple[Guideword, ...] = get_args(Guideword)
 Severity = Literal["catastrophic", "hazardous", "major", "minor", "none"]
 NON_HAZARDOUS = ("none", "minor")
 """Severities a row may carry without naming a hazard."""

@@ -89,11 +89,10 @@ def line_of(data: Any, loc: Sequence[Any]) -> int:
     line = getattr(data, "line", 0)
     node = data
     for key in loc:
-        lines = getattr(node, "lines", None)
         if isinstance(node, MarkedDict) and key in node:
-            line, node = lines.get(key, line), node[key]
+            line, node = node.lines.get(key, line), node[key]
         elif isinstance(node, MarkedList) and isinstance(key, int) and 0 <= key < len(node):
-            line, node = lines[key], node[key]
+            line, node = node.lines[key], node[key]
         else:
             break
     return line

@@ -21,7 +21,7 @@ from assure.safety.criteria import (
     run_label,
     select_runs,
 )
-from assure.safety.evidence import EvidenceItem
+from assure.safety.evidence import EvidenceItem, Verdict
 from assure.safety.requirements import Proportion, Requirement
 from assure.safety.stats import format_probability, lower_bound, upper_bound
 from assure.safety.vacuity import vacuity
@@ -89,12 +89,14 @@ def _check_group(req: Requirement, crit: Proportion, key: tuple[str, ...],
     gap = _suite_gap(crit, runs)
     if gap:
         return _item(req, crit, key, "no-evidence", gap, inputs=inputs)
+    per_run: list[tuple[int, int]] = []
     for run in runs:
-        absent = missing_keys(crit.events, run) + missing_keys(crit.trials, run)
-        if absent:
+        events, trials = expression(crit.events, run), expression(crit.trials, run)
+        if events is None or trials is None:
+            absent = missing_keys(crit.events, run) + missing_keys(crit.trials, run)
             why = f"run {run_label(run)} has no count '{absent[0]}'"
             return _item(req, crit, key, "no-evidence", why, inputs=inputs)
-    per_run = [(expression(crit.events, r), expression(crit.trials, r)) for r in runs]
+        per_run.append((events, trials))
     k, n = sum(e for e, _ in per_run), sum(t for _, t in per_run)
     details = {"group": dict(zip(crit.group_by, key, strict=True)), "events": k, "trials": n,
                "confidence": crit.confidence, "runs": [_run_detail(r, e, t)
@@ -133,7 +135,7 @@ def _judge(req: Requirement, crit: Proportion, key: tuple[str, ...], k: int, n: 
     bound = upper_bound(k, n, crit.confidence) if upper else lower_bound(k, n, crit.confidence)
     contrary = _contrary(crit, k, rate)
     short = _short(crit, len(per_run), n, min(t for _, t in per_run), bound)
-    verdict = "fails" if contrary else ("no-evidence" if short else "holds")
+    verdict: Verdict = "fails" if contrary else ("no-evidence" if short else "holds")
     sentence = _sentence(crit, k, n, rate, bound, upper)
     if contrary or short:
         sentence += f"; {contrary or short}"
@@ -186,7 +188,7 @@ def _threshold(crit: Proportion) -> float | int | None:
     return next((crit.limits()[n] for n in order if n in crit.limits()), None)
 
 
-def _item(req: Requirement, crit: Proportion, key: tuple[str, ...], verdict: str,
+def _item(req: Requirement, crit: Proportion, key: tuple[str, ...], verdict: Verdict,
           sentence: str, **extra: Any) -> EvidenceItem:
     suffix = "/".join(key)
     item_id = f"{crit.id}/{suffix}" if suffix else crit.id

@@ -9,7 +9,7 @@ from __future__ import annotations
 from typing import Any
 
 from assure.safety.criteria import OPS
-from assure.safety.evidence import EvidenceItem
+from assure.safety.evidence import EvidenceItem, Verdict
 from assure.safety.requirements import Requirement, Value
 from assure.safety.vacuity import vacuity
 
@@ -70,7 +70,7 @@ def _judge(req: Requirement, crit: Value, label: str, found: Any,
 
 
 def _maker(req: Requirement, crit: Value, item_id: str, inputs: dict[str, str]):
-    def make(verdict: str, sentence: str, measured: Any) -> EvidenceItem:
+    def make(verdict: Verdict, sentence: str, measured: Any) -> EvidenceItem:
         return EvidenceItem(item_id, req.id, crit.id, "value", verdict, sentence,
                             measured=measured, threshold=crit.value,
                             details={"path": crit.path, "op": crit.op}, inputs=inputs)

@@ -35,8 +35,10 @@ def check_requirements(
 def _verdict(req: Requirement, results: dict[str, Any], inputs: dict[str, str]):
     items: list[EvidenceItem] = []
     for crit in req.criteria:
-        check = check_proportion if isinstance(crit, Proportion) else check_value
-        items.extend(check(req, crit, results, inputs))
+        if isinstance(crit, Proportion):
+            items.extend(check_proportion(req, crit, results, inputs))
+        else:
+            items.extend(check_value(req, crit, results, inputs))
     verdict = combine([i.verdict for i in items])
     return RequirementVerdict(req.id, verdict, req.required, req.statement, tuple(items))
 

@@ -95,3 +95,14 @@ def test_two_runs_with_one_identity_are_refused(results):
                                              "fallback": "halt"}}
     with pytest.raises(InputError, match="appears twice"):
         CampaignResults.from_dict({**results, "faults": results["faults"] + [twin]})
+
+
+def test_a_candidate_with_a_malformed_risk_record_is_refused():
+    from assure.results import Candidate
+
+    good = {"policy": "policies/p", "shield": "mask+risk",
+            "risk": {"assume": "wind=0.02", "delta": 0.05, "fallback": "halt"}}
+    assert Candidate.from_dict(good).risk == "wind=0.02,sensor-miss=0;delta=0.05;fallback=halt"
+    for risk in ({"assume": "wind=0.02"}, {"delta": 0.05}, "wind=0.02", {"assume": 1, "delta": 0}):
+        with pytest.raises(InputError, match="candidate field 'risk'"):
+            Candidate.from_dict({**good, "risk": risk})

@@ -215,3 +215,10 @@ def test_distinct_thresholds_come_from_the_data(reqs, tmp_path: Path) -> None:
     bad = reqs.model_copy(update={"thresholds": {"distinct": {"max_exact": 0}}})
     with pytest.raises(InputError, match="thresholds.distinct.max_exact"):
         distinct_thresholds(bad)
+
+
+def test_a_run_without_a_count_or_with_a_fraction_for_one_is_no_evidence(reqs) -> None:
+    for bad in ({k: v for k, v in run().items() if k != "collisions"}, run(collisions=1.5)):
+        runs = [bad, *paper()[1:]]
+        it = item(check_requirements(reqs, judged(*runs)), "REQ-001.1/policies/ppo-lstm-8/mask")
+        assert it.verdict == "no-evidence" and "has no count 'collisions'" in it.sentence
