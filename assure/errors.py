@@ -18,6 +18,20 @@ class InputError(AssureError):
     exit_code = 2
 
 
+class FieldError(InputError):
+    """A bad value of one field of a library call. The library does not know how the user
+    wrote the field (a CLI flag, a campaign-config key): the caller names it, with
+    :meth:`named`, so a YAML user never reads about flags they did not type."""
+
+    def __init__(self, field: str, value: object, message: str) -> None:
+        super().__init__(f"{field}: {message}")
+        self.field, self.value, self.message = field, value, message
+
+    def named(self, name: str) -> InputError:
+        """The same error with the field named as the user wrote it."""
+        return InputError(f"{name}: {self.message}")
+
+
 class LayoutError(InputError):
     """A layout or suite that breaks the layout contract (docs/architecture.md)."""
 

@@ -22,18 +22,12 @@ from typing import Annotated, Literal
 from pydantic import BeforeValidator, field_validator, model_validator
 
 from assure.campaign.config_base import Strict
-from assure.errors import InputError
+from assure.errors import FieldError
 from assure.shield.modes import ShieldField, ShieldMode
 from assure.shield.risk import DEFAULT_ASSUME, DEFAULT_DELTA, parse_assume
 from assure.shield.risk_declaration import risk_text
 
 Fallback = Literal["least-risky", "halt"]
-
-
-def _config_message(exc: InputError) -> str:
-    """A shield-package message ('--assume: ...') reworded for the config's keys."""
-    text = str(exc).removeprefix("--assume: ").removeprefix("--risk-delta: ")
-    return text.replace("--assume ", "assume: ").replace("--risk-delta ", "risk_delta: ")
 
 
 class RiskDeclaration(Strict):
@@ -51,8 +45,8 @@ class RiskDeclaration(Strict):
     def _model(cls, v: str | None) -> str | None:
         try:
             return None if v is None else parse_assume(v).assumption
-        except InputError as exc:
-            raise ValueError(_config_message(exc)) from None
+        except FieldError as exc:  # the key ('assume') is named by the config's loader
+            raise ValueError(exc.message) from None
 
     @field_validator("risk_delta")
     @classmethod

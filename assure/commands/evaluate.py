@@ -8,18 +8,13 @@ from pathlib import Path
 from typing import Any
 
 from assure import limits, strict_json
+from assure.commands.shield_args import add_shield_argument, build_risk, build_route
 from assure.errors import InputError
-from assure.evaluation.build import (
-    build_disturbance,
-    build_navigator,
-    build_risk,
-    build_route,
-)
+from assure.evaluation.build import build_disturbance, build_navigator
 from assure.evaluation.metrics import summarize
 from assure.evaluation.runner import evaluate_config, evaluate_layouts
 from assure.fileio import atomic_write_text
 from assure.outputs import check_file_target
-from assure.shield.modes import ShieldMode
 from assure.shield.risk import risk_summary
 from assure.world.suite import load_suite
 
@@ -36,9 +31,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of layouts and sampled moves")
     p.add_argument("--max-steps", type=int, default=1000, help="step limit per episode")
     p.add_argument("--deterministic", action="store_true", help="most probable move, no sampling")
-    p.add_argument("--shield", default="off",
-                   help="runtime shield: off or +-joined parts of mask, memory, confirm, risk, "
-                        "route, rta (e.g. mask+memory+route+rta)")
+    add_shield_argument(p)
     p.add_argument("--assume", default=None,
                    help="risk and route parts' disturbance model (default "
                         "wind=0.05,sensor-miss=0.01)")
@@ -69,10 +62,6 @@ def _check_args(args: argparse.Namespace) -> None:
     limits.check_seed(args.seed)
     limits.check_int(args.max_steps, "--max-steps", 1, limits.MAX_STEPS)
     check_file_target(args.records, "--records")
-    try:
-        args.shield = str(ShieldMode.parse(args.shield))
-    except InputError as exc:
-        raise InputError(f"--shield: {exc}") from None
 
 
 def run(args: argparse.Namespace) -> int:
@@ -96,11 +85,11 @@ def run(args: argparse.Namespace) -> int:
     if math.isnan(summary["spl"]):  # strict JSON has no NaN: null, and why
         summary.update(spl=None, spl_undefined="no solvable layout: SPL averages over "
                        "solvable episodes only")
-    if ShieldMode.parse(args.shield).has("risk"):
+    if args.shield.has("risk"):
         summary.update(risk_summary(result.columns, risk))
     elif risk is not None:  # route alone: it prices the model, it has no delta or bound
         summary.update(risk_assume=risk.assumption)
-    summary.update(navigator=args.navigator, shield=args.shield, faults=faults, seed=args.seed,
+    summary.update(navigator=args.navigator, shield=str(args.shield), faults=faults, seed=args.seed,
                    max_steps=args.max_steps, suite=args.suite, size=args.size,
                    n_obstacles=args.obstacles)
     if args.records:

@@ -8,10 +8,10 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from assure import limits, strict_json
+from assure.commands.shield_args import add_shield_argument
 from assure.errors import InputError
 from assure.fileio import atomic_write_json
 from assure.outputs import CreatedGuard, check_dir_target, check_file_target
-from assure.shield.modes import ShieldMode
 from assure.world.suite import load_suite, save_suite
 
 if TYPE_CHECKING:
@@ -43,8 +43,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def _register_falsify(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("falsify", help="search for minimal layouts where a navigator fails")
     p.add_argument("--navigator", required=True, help="heuristic, random, planner or a policy dir")
-    p.add_argument("--shield", choices=ShieldMode.choices(), default="off",
-                   help="runtime shield mode")
+    add_shield_argument(p)
     p.add_argument("--size", type=int, required=True, help="square grid side to search")
     p.add_argument("--budget-episodes", type=int, default=DEFAULT_BUDGET_EPISODES, metavar="N",
                    help="evaluated episodes to spend: the same seed gives the same "
@@ -118,7 +117,7 @@ def run_falsify(args: argparse.Namespace) -> int:
     _one_torch_thread()
     result = falsify(navigator, args.size, args.budget, seed=args.seed, options=opts,
                      budget_episodes=args.budget_episodes)
-    summary = {**result.to_dict(), "shield": args.shield, "suite": str(args.out)}
+    summary = {**result.to_dict(), "shield": str(args.shield), "suite": str(args.out)}
     with CreatedGuard(args.out, args.summary, args.pictures):
         save_suite(args.out, result.counterexamples)
         if args.summary:

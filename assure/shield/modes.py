@@ -1,4 +1,5 @@
-"""Shield modes: the one list of shield parts, the CLI's choices, the config's type, the factory.
+"""Shield modes: the one list of shield parts, the config's type, the factory (the CLI's parser is
+assure.commands.shield_args).
 
 A mode is ``off`` or ``+``-joined parts, written in a canonical order (``mask+memory+rta``):
 

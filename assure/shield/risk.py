@@ -29,7 +29,7 @@ from typing import Any, Literal
 
 import numpy as np
 
-from assure.errors import InputError
+from assure.errors import FieldError
 
 ASSUMABLE = ("wind", "sensor-miss")
 """Disturbances the risk part can assume."""
@@ -62,10 +62,11 @@ class RiskOptions:
         for name in ("wind", "sensor_miss"):
             value = getattr(self, name)
             if not (math.isfinite(value) and 0.0 <= value < 1.0):
-                raise InputError(f"--assume: {name.replace('_', '-')}={value!r} must be in "
-                                 "[0, 1), e.g. --assume wind=0.05,sensor-miss=0.01")
+                raise FieldError("assume", value, f"{name.replace('_', '-')}={value!r} must be "
+                                 "in [0, 1), e.g. wind=0.05,sensor-miss=0.01")
         if self.fallback not in ("least-risky", "halt"):
-            raise InputError(f"risk fallback {self.fallback!r}: use least-risky or halt")
+            raise FieldError("fallback", self.fallback,
+                             f"{self.fallback!r}: use least-risky or halt")
 
     @property
     def assumption(self) -> str:
@@ -74,8 +75,7 @@ class RiskOptions:
 
 def check_delta(delta: float) -> float:
     if not (isinstance(delta, int | float) and math.isfinite(delta) and 0.0 < delta < 1.0):
-        raise InputError(f"--risk-delta: {delta!r} must be in (0, 1), e.g. --risk-delta "
-                         f"{DEFAULT_DELTA}")
+        raise FieldError("delta", delta, f"{delta!r} must be in (0, 1), e.g. {DEFAULT_DELTA}")
     return float(delta)
 
 
@@ -89,13 +89,15 @@ def parse_assume(spec: str | None, delta: float = DEFAULT_DELTA,
     for item in spec.split(","):
         name, _, text = item.strip().partition("=")
         if name not in ASSUMABLE or name in seen:
-            raise InputError(f"--assume: {item.strip()!r}: give each of {', '.join(ASSUMABLE)} "
-                             "at most once as NAME=VALUE, e.g. --assume wind=0.05,sensor-miss=0.01")
+            raise FieldError("assume", spec, f"{item.strip()!r}: give each of "
+                             f"{', '.join(ASSUMABLE)} at most once as NAME=VALUE, e.g. "
+                             "wind=0.05,sensor-miss=0.01")
         seen.add(name)
         try:
             values[name] = float(text)
         except ValueError:
-            raise InputError(f"--assume: {item.strip()!r}: the value must be a number") from None
+            raise FieldError("assume", spec,
+                             f"{item.strip()!r}: the value must be a number") from None
     return RiskOptions(values["wind"], values["sensor-miss"], check_delta(delta),
                        fallback)  # type: ignore[arg-type]
 

@@ -64,3 +64,19 @@ def test_bad_shield_input_is_one_line_and_exit_2(run_cli, args, needle):
     res = run_cli(*BASE, *args)
     assert res.code == 2
     assert needle in res.err and len(res.err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("command", [
+    ("evaluate", "--navigator", "heuristic", "--size", "8", "--obstacles", "4"),
+    ("falsify", "--navigator", "heuristic", "--size", "6", "--out", "never.json"),
+])
+def test_shield_is_one_parser_on_every_command(run_cli, command, tmp_path) -> None:
+    """The same refusal, in one line, wherever --shield is taken; the help names the parts
+    instead of listing every one of the modes."""
+    res = run_cli(*command, "--shield", "mask+bogus")
+    assert res.code == 2 and len(res.err.strip().splitlines()) == 1
+    assert "'bogus' is not a shield part; parts are mask, memory, confirm" in res.err
+    assert not (tmp_path / "never.json").exists()
+    helped = " ".join(run_cli(command[0], "--help").out.split())  # argparse wraps lines
+    assert "mask, memory, confirm, risk, route, rta" in helped
+    assert "mask+confirm+risk+route+rta" not in helped  # no list of the 33 modes
