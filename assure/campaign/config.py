@@ -20,7 +20,9 @@ from assure.campaign.risk_models import RiskDeclaration, ShieldItem, ShieldSpec,
 from assure.errors import InputError
 from assure.fileio import read_input_text
 from assure.inputs import parse_yaml
+from assure.scenarios.falsify import MAX_BUDGET_EPISODES
 from assure.shield.modes import ShieldField, ShieldMode
+from assure.world.actions import DEFAULT_MAX_STEPS
 
 
 class PaperConfigs(Strict):
@@ -118,10 +120,10 @@ class Falsification(Strict):
     navigators: list[str]
     shield: ShieldField = ShieldMode()
     size: Side = Field(16, ge=4)
-    budget_episodes: int = Field(1000, ge=64, le=10_000_000)
+    budget_episodes: int = Field(1000, ge=64, le=MAX_BUDGET_EPISODES)
     """Evaluated episodes per navigator: the budget, so a seed finds the same counterexamples
     on any machine. At least one population (64 layouts)."""
-    budget_s: float | None = Field(300.0, gt=0, le=7 * 24 * 3600, allow_inf_nan=False)
+    budget_s: float | None = Field(300.0, gt=0, le=limits.MAX_BUDGET_S, allow_inf_nan=False)
     """Wall-clock guard per navigator (None: none); a search it stops is recorded incomplete."""
 
     @field_validator("navigators")
@@ -136,9 +138,10 @@ class Quick(Strict):
     episodes: Episodes = 50
     configurations: Configurations | None = None
     fault_episodes: Episodes = 50
-    falsify_budget_episodes: int = Field(200, ge=64, le=10_000_000)
+    falsify_budget_episodes: int = Field(200, ge=64, le=MAX_BUDGET_EPISODES)
     """Episode budget of each falsification search."""
-    falsify_budget_s: float | None = Field(60.0, gt=0, le=7 * 24 * 3600, allow_inf_nan=False)
+    falsify_budget_s: float | None = Field(60.0, gt=0, le=limits.MAX_BUDGET_S,
+                                           allow_inf_nan=False)
     """Its wall-clock guard (None: none)."""
     suite_limit: int = Field(40, ge=1)
     """At most this many layouts of each suite."""
@@ -153,7 +156,7 @@ class CampaignConfig(Strict):
     root: str = "."
     """Folder that relative paths in this file start from, itself relative to the file."""
     seed: int = Field(0, ge=0, le=limits.MAX_SEED)
-    max_steps: int = Field(1000, ge=1, le=limits.MAX_STEPS)
+    max_steps: int = Field(DEFAULT_MAX_STEPS, ge=1, le=limits.MAX_STEPS)
     deterministic: bool = False
     chunk: int = Field(500, ge=1, le=limits.MAX_EPISODES)
     """Episodes per work unit: the grain of resume and of parallel work."""

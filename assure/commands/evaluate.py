@@ -16,6 +16,7 @@ from assure.evaluation.runner import evaluate_config, evaluate_layouts
 from assure.fileio import atomic_write_text
 from assure.outputs import check_file_target
 from assure.shield.risk import risk_summary
+from assure.world.actions import DEFAULT_MAX_STEPS
 from assure.world.suite import load_suite
 
 
@@ -29,7 +30,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--obstacles", type=int, help="obstacles per random layout")
     p.add_argument("--episodes", type=int, default=None, help="random episodes (default 2000)")
     p.add_argument("--seed", type=int, default=0, help="seed of layouts and sampled moves")
-    p.add_argument("--max-steps", type=int, default=1000, help="step limit per episode")
+    p.add_argument("--max-steps", type=int, default=DEFAULT_MAX_STEPS,
+                   help=f"step limit per episode (default {DEFAULT_MAX_STEPS})")
     p.add_argument("--deterministic", action="store_true", help="most probable move, no sampling")
     add_shield_argument(p)
     p.add_argument("--assume", default=None,

@@ -12,6 +12,7 @@ from assure.commands.shield_args import add_shield_argument
 from assure.errors import InputError
 from assure.fileio import atomic_write_json
 from assure.outputs import CreatedGuard, check_dir_target, check_file_target
+from assure.world.actions import DEFAULT_MAX_STEPS
 from assure.world.suite import load_suite, save_suite
 
 if TYPE_CHECKING:
@@ -56,7 +57,8 @@ def _register_falsify(sub: argparse._SubParsersAction) -> None:
                    help="sample the navigator's moves (default: its most probable move)")
     p.add_argument("--repeats", type=int, default=None,
                    help="rollouts per layout (default 1, or 4 with --stochastic)")
-    p.add_argument("--max-steps", type=int, default=1000, help="step limit per episode")
+    p.add_argument("--max-steps", type=int, default=DEFAULT_MAX_STEPS,
+                   help=f"step limit per episode (default {DEFAULT_MAX_STEPS})")
     p.add_argument("--stop-after", type=int, default=None, metavar="N",
                    help="end early once N distinct minimal counterexamples are found")
     p.add_argument("--summary", default=None, help="also write the run summary (JSON) here")

@@ -37,6 +37,7 @@ from assure.evaluation.runner import evaluate_config
 from assure.fileio import sha256_file
 from assure.navigators.base import Navigator
 from assure.navigators.registry import make_navigator
+from assure.world.actions import DEFAULT_MAX_STEPS, Outcome
 from assure.world.gridbatch import View
 
 PAPER_CONFIGURATIONS = ((32, 32), (32, 64), (32, 128), (32, 256),
@@ -57,7 +58,7 @@ class EquivalenceOptions:
     """Episodes per configuration."""
     seed: int = 0
     """Seed of the layouts and the sampled moves (the same for both)."""
-    max_steps: int = 1000
+    max_steps: int = DEFAULT_MAX_STEPS
     tolerance: float = DEFAULT_TOLERANCE
     min_matching: float = 0.95
     """Share of episodes that must end with the same outcome and length under both."""
@@ -163,5 +164,5 @@ def _compare_config(reference: Navigator, artifact: Navigator, size: int, k: int
 
 
 def _tally(outcomes: np.ndarray) -> dict[str, int]:
-    names = ("success", "collision", "timeout", "halted")
-    return {name: int((outcomes == name).sum()) for name in names}
+    ended = [o for o in Outcome if o is not Outcome.RUNNING]
+    return {str(o): int((outcomes == o).sum()) for o in ended}

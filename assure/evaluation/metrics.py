@@ -7,6 +7,7 @@ from typing import Any
 import numpy as np
 
 from assure.evaluation.runner import EvalResult
+from assure.world.actions import Outcome
 from assure.world.geometry import UNREACHABLE
 
 
@@ -15,18 +16,18 @@ def summarize(result: EvalResult) -> dict[str, Any]:
     c = result.columns
     outcome, steps = c["outcome"], c["steps"].astype(np.float64)
     solvable = c["optimal"] != UNREACHABLE
-    success = outcome == "success"
+    success = outcome == Outcome.SUCCESS
     q1, median, q3 = np.percentile(steps, [25, 50, 75]) if len(steps) else (np.nan,) * 3
     out: dict[str, Any] = {
         "navigator": result.navigator,
         "deterministic": result.deterministic,
         "episodes": len(result),
         "successes": int(success.sum()),
-        "collisions": int((outcome == "collision").sum()),
-        "timeouts": int((outcome == "timeout").sum()),
-        "halted": int((outcome == "halted").sum()),
+        "collisions": int((outcome == Outcome.COLLISION).sum()),
+        "timeouts": int((outcome == Outcome.TIMEOUT).sum()),
+        "halted": int((outcome == Outcome.HALTED).sum()),
         "solvable": int(solvable.sum()),
-        "halted_unsolvable": int(((outcome == "halted") & ~solvable).sum()),
+        "halted_unsolvable": int(((outcome == Outcome.HALTED) & ~solvable).sum()),
         "success_rate_solvable": _ratio(int((success & solvable).sum()), int(solvable.sum())),
         "mean_reward": float(c["reward"].mean()),
         "mean_length": float(steps.mean()),
@@ -72,7 +73,7 @@ def spl(result: EvalResult) -> float:
         return float("nan")
     opt = c["optimal"][solvable].astype(np.float64)
     steps = c["steps"][solvable].astype(np.float64)
-    ok = c["outcome"][solvable] == "success"
+    ok = c["outcome"][solvable] == Outcome.SUCCESS
     return float(np.mean(np.where(ok, opt / np.maximum(steps, opt), 0.0)))
 
 

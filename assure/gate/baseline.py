@@ -18,6 +18,7 @@ from assure.gate.noninferiority import Comparison, RunPair, compare_runs
 from assure.results.campaign_results import CampaignResults
 from assure.results.candidate import Candidate
 from assure.results.records import RunRecord
+from assure.world.actions import Outcome
 
 RunKey = tuple[str, str, str]
 
@@ -81,9 +82,9 @@ def _pair(key: RunKey, mine: RunRecord | None, base: RunRecord, rule: dict) -> R
 
 
 def _wins(run: RunRecord) -> list[bool]:
-    return [o == "success" for o in run.outcomes]
+    return [o == Outcome.SUCCESS for o in run.outcomes]
 
 
 def _episodes(run: RunRecord) -> list[tuple[str, bool]]:
     labels = run.layout_labels or tuple(str(i) for i in range(len(run.outcomes)))
-    return [(label, o == "success") for label, o in zip(labels, run.outcomes, strict=True)]
+    return [(label, o == Outcome.SUCCESS) for label, o in zip(labels, run.outcomes, strict=True)]

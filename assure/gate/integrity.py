@@ -9,7 +9,6 @@
 
 from __future__ import annotations
 
-from collections import Counter
 from pathlib import Path
 
 from assure.fileio import input_path, sha256_file
@@ -19,8 +18,6 @@ from assure.results.records import RunRecord
 from assure.safety.evidence import CampaignEvidence
 
 SUITE_PREFIX = "suite:"
-OUTCOME_COUNTS = {"successes": "success", "collisions": "collision", "timeouts": "timeout",
-                  "halted": "halted"}
 
 
 def forged_results(folder: Path, evidence: CampaignEvidence, results: CampaignResults) -> list[str]:
@@ -37,11 +34,8 @@ def forged_results(folder: Path, evidence: CampaignEvidence, results: CampaignRe
 
 
 def _inconsistent(run: RunRecord) -> list[str]:
-    tally = Counter(run.outcomes)
-    wrong = [f"{key} {getattr(run.counts, key)} but {tally[outcome]} '{outcome}' outcomes"
-             for key, outcome in OUTCOME_COUNTS.items()
-             if getattr(run.counts, key) != tally[outcome]]
-    return [f"results.json: run {run.label}: {w}; the file was edited" for w in wrong]
+    return [f"results.json: run {run.label}: {w}; the file was edited"
+            for w in run.tally_mismatches()]
 
 
 def stale_inputs(folder: Path, root: Path, inputs: dict[str, str], code: str) -> list[str]:

@@ -17,11 +17,13 @@ Example:
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass, field, fields
 from enum import StrEnum
 from typing import Any
 
 from assure.errors import InputError
+from assure.world.actions import Outcome
 
 
 class RunKind(StrEnum):
@@ -47,6 +49,10 @@ class Counts:
     solvable: int
     halted_unsolvable: int
 
+
+TALLIED = {"successes": Outcome.SUCCESS, "collisions": Outcome.COLLISION,
+           "timeouts": Outcome.TIMEOUT, "halted": Outcome.HALTED}
+"""The counts that are a tally of one outcome each."""
 
 IDENTITY = ("kind", "navigator", "shield", "fault", "suite", "size", "n_obstacles",
             "deterministic")
@@ -93,6 +99,13 @@ class RunRecord:
     def config(self) -> str | None:
         """``"32/128"`` for a paper run, else None."""
         return f"{self.size}/{self.n_obstacles}" if self.kind is RunKind.PAPER else None
+
+    def tally_mismatches(self) -> list[str]:
+        """Where a count is not the tally of its outcome in ``outcomes`` (the invariant the
+        gate checks before it trusts a results.json); empty when they all agree."""
+        tally = Counter(self.outcomes)
+        return [f"{key} {getattr(self.counts, key)} but {tally[outcome]} '{outcome}' outcomes"
+                for key, outcome in TALLIED.items() if getattr(self.counts, key) != tally[outcome]]
 
     @property
     def label(self) -> str:

@@ -26,6 +26,7 @@ from typing import Any
 
 import numpy as np
 
+from assure import limits
 from assure.errors import InputError
 from assure.navigators.base import Navigator
 from assure.scenarios.family import ParamError
@@ -38,8 +39,8 @@ from assure.world.layout import Layout
 
 MAX_BUDGET_EPISODES = 10_000_000
 """Largest episode budget accepted (a typo guard: days of work on this machine)."""
-MAX_BUDGET_S = 7 * 24 * 3600.0
-"""Largest wall-clock guard accepted: a week."""
+MAX_BUDGET_S = limits.MAX_BUDGET_S
+"""Largest wall-clock guard accepted: a week (assure.limits)."""
 
 SEED_FAMILIES = ("cul-de-sac", "wall-gap", "pocket", "corridor", "spiral", "maze", "dense-clutter")
 """Families whose default layouts seed the first population (where they fit the size)."""

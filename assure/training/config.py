@@ -8,6 +8,7 @@ from typing import Any
 
 from assure.errors import InputError
 from assure.inputs import read_yaml
+from assure.world.actions import DEFAULT_MAX_STEPS
 from assure.world.sampling import check_config
 
 DEFAULT_CURRICULUM = Path(__file__).resolve().parents[2] / "scenarios" / "curriculum.yaml"
@@ -84,7 +85,7 @@ class Lesson:
     """Obstacles per layout."""
     steps: int
     """Budget in environment steps before the extend rule is consulted."""
-    max_steps: int = 1000
+    max_steps: int = DEFAULT_MAX_STEPS
     """Episode step limit during the lesson."""
     families: FamilyMix | None = None
     """Scenario-family layouts mixed into the lesson's random ones (None: random only)."""

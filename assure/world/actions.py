@@ -2,20 +2,45 @@
 
 from __future__ import annotations
 
+from enum import IntEnum, StrEnum
+
 import numpy as np
 
-N, E, S, W = 0, 1, 2, 3
-HALT = 4
-"""Not a move: the drone lands and awaits rescue (outcome ``halted``)."""
-HOVER = 5
-"""Not a move: the drone stays where it is for one step to read its sensors again (the
-``confirm`` shield's second reading). It costs one step of the limit and the step penalty."""
-ACTION_NAMES = ("N", "E", "S", "W")
+
+class Move(IntEnum):
+    """What a navigator may choose: the four moves, then the two that are not moves."""
+
+    N = 0
+    E = 1
+    S = 2
+    W = 3
+    HALT = 4
+    """Not a move: the drone lands and awaits rescue (outcome ``halted``)."""
+    HOVER = 5
+    """Not a move: the drone stays where it is for one step to read its sensors again (the
+    ``confirm`` shield's second reading). It costs one step of the limit and the step
+    penalty."""
+
+
+class Outcome(StrEnum):
+    """How an episode ended (``running`` until it does); the names results.json holds."""
+
+    RUNNING = "running"
+    SUCCESS = "success"
+    COLLISION = "collision"
+    TIMEOUT = "timeout"
+    HALTED = "halted"
+
+
+# Plain ints for numpy's hot paths, from the one vocabulary above.
+N, E, S, W, HALT, HOVER = (int(m) for m in Move)
+ACTION_NAMES = tuple(m.name for m in Move if m < Move.HALT)
 MOVES = np.array([[0, 1], [1, 0], [0, -1], [-1, 0]], dtype=np.int64)
 """Displacement (dx, dy) of each move, indexed by action."""
 
-RUNNING, SUCCESS, COLLISION, TIMEOUT, HALTED = 0, 1, 2, 3, 4
-OUTCOME_NAMES = ("running", "success", "collision", "timeout", "halted")
+RUNNING, SUCCESS, COLLISION, TIMEOUT, HALTED = range(len(Outcome))
+"""Outcome codes in GridBatch's arrays, in the order of :class:`Outcome`."""
+OUTCOME_NAMES = tuple(o.value for o in Outcome)
 
 DEFAULT_MAX_STEPS = 1000
 
