@@ -20,7 +20,6 @@ from assure.gate.baseline import BaselineVerdict, compare_with_baseline, deploye
 from assure.gate.decision import EvidenceFolder, run_gate
 from assure.gate.noninferiority import Comparison
 from assure.results.candidate import Candidate
-from assure.results.coverage import bin_counts
 from assure.results.records import RunRecord
 
 
@@ -219,10 +218,10 @@ def _counterexamples(folder: EvidenceFolder) -> set[str]:
 
 
 def _covered(folder: EvidenceFolder) -> set[str]:
-    cov = folder.results.coverage
-    if not isinstance(cov, dict):
+    cov = folder.results.coverage_section()
+    if cov is None:
         return set()
-    return {f"{f}: {b}" for f, bins in bin_counts(cov).items() for b, n in bins.items() if n}
+    return {f"{f}: {b}" for f, bins in cov.bins().items() for b, n in bins.items() if n}
 
 
 def _inputs_changed(then: dict[str, str], now: dict[str, str]

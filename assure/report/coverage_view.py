@@ -1,10 +1,5 @@
-"""Coverage and counterexamples for the report, read leniently from the results sections.
-
-The coverage section (``CoverageReport.to_dict()``) lists ``counts`` as flat
-``{"density in [0.2, 0.4)": n, "family = maze": n}``; a mapping ``{feature: {bin: count}}``,
-a list of ``{feature, bin, count}`` records, or ``covered``/``uncovered`` name lists are also
-read. All become one heatmap, a row per feature.
-"""
+"""Coverage and counterexamples for the report: the typed coverage section
+(assure.results.coverage) as one heatmap, a row per feature, and counterexample cards."""
 
 from __future__ import annotations
 
@@ -12,20 +7,18 @@ from typing import Any
 
 from assure.report.drawings import layout_svg
 from assure.report.plots import coverage_heatmap
-from assure.results.coverage import bin_counts
+from assure.results.coverage import CoverageSection
 
 
-def coverage_view(cov: dict[str, Any] | None) -> dict[str, Any] | None:
+def coverage_view(cov: CoverageSection | None) -> dict[str, Any] | None:
     """Percent, uncovered bins and the heatmap; None when there is no coverage section."""
-    if not isinstance(cov, dict):
+    if cov is None:
         return None
-    counts = bin_counts(cov)
+    counts = cov.bins()
     rows = sorted(counts)
     n_bins = sum(len(v) for v in counts.values())
     n_covered = sum(1 for v in counts.values() for n in v.values() if n > 0)
-    percent = cov.get("percent")
-    if not isinstance(percent, int | float) and n_bins:
-        percent = 100.0 * n_covered / n_bins
+    percent = cov.percent
     uncovered = [f"{f}: {b}" for f in rows for b, n in counts[f].items() if n == 0]
     return {"percent": percent, "n_bins": n_bins, "n_covered": n_covered,
             "uncovered": uncovered, "svg": coverage_heatmap(counts)}

@@ -17,6 +17,7 @@ from assure.report.drawings import argument_svg
 from assure.report.fault_plots import faults_section
 from assure.report.safety_view import anchor, ffa_view, requirement_rows, trace_matrix
 from assure.report.svg import reset_ids
+from assure.results.coverage import CoverageSection
 from assure.safety.criteria import run_key
 from assure.safety.evidence import CampaignEvidence, EvidenceSet
 from assure.safety.ffa import Ffa
@@ -71,7 +72,7 @@ def build_context(
         "seed_spreads": seed_view.seed_spreads(results),
         "shield": {"columns": tables.SHIELD_KEYS, "rows": tables.shield_rows(results)},
         "faults": faults_section(results),
-        "coverage": coverage_view.coverage_view(results.get("coverage")),
+        "coverage": coverage_view.coverage_view(_coverage(results.get("coverage"))),
         "counterexamples": coverage_view.counterexample_cards(results.get("falsification")),
         "falsification": results.get("falsification"),
         "distinctness": _distinctness(results.get("distinctness")),
@@ -137,29 +138,30 @@ def _training(results: dict[str, Any]) -> list[dict[str, Any]]:
     return out
 
 
-def _distinctness(section: Any) -> list[dict[str, Any]]:
-    """One view per training set checked; accepts one report or ``{spec: report}``."""
-    if not isinstance(section, dict) or not section:
-        return []
-    reports = section if all(isinstance(v, dict) for v in section.values()) and not any(
-        k in section for k in ("passed", "verdict", "counts")) else {"test suites": section}
+def _coverage(section: Any) -> CoverageSection | None:
+    return None if section is None else CoverageSection.from_dict(section)
+
+
+def _distinctness(section: dict[str, Any] | None) -> list[dict[str, Any]]:
+    """One view per training set checked (the section is ``{training set: report}``)."""
+    reports = section or {}
     return [{"name": name, "passed": rep.get("passed", rep.get("verdict")),
              "table": tables.generic_table(rep)} for name, rep in sorted(reports.items())]
 
 
 def _commands(results: dict[str, Any]) -> dict[str, str]:
-    """The command that reproduces each figure (results["commands"] overrides the default)."""
+    """The command that reproduces each figure: the campaign, with the config it recorded
+    (``sources.config``; results without one name the first campaign YAML among inputs)."""
     yamls = [n for n in results.get("inputs") or {} if n.endswith((".yaml", ".yml"))
              and not n.startswith(("assure/data/", PACKAGE_INPUT))]
-    config = results.get("config") or next((n for n in yamls if "campaign" in n),
-                                            yamls[0] if yamls else "scenarios/campaign.yaml")
+    config = (results.get("sources") or {}).get("config") or next(
+        (n for n in yamls if "campaign" in n), yamls[0] if yamls else "scenarios/campaign.yaml")
     campaign = f"assure run-campaign --config {config}" + (" --quick" if results.get("quick")
                                                            else "")
-    given = results.get("commands") if isinstance(results.get("commands"), dict) else {}
     keys = ("tables", "boxplots", "training", "shield", "faults", "coverage",
             "counterexamples", "distinctness", "evidence", "argument")
-    out = {k: str(given.get(k, campaign)) for k in keys}
-    out["report"] = str(given.get("report", "assure report --evidence DIR --out FILE"))
+    out = dict.fromkeys(keys, campaign)
+    out["report"] = "assure report --evidence DIR --out FILE"
     return out
 
 

@@ -15,6 +15,7 @@ from typing import Any
 
 from assure.errors import InputError
 from assure.fileio import atomic_write_json
+from assure.results.coverage import CoverageSection
 from assure.results.records import RunKind, RunRecord
 
 RESULTS_FORMAT = "assure-results/1"
@@ -50,6 +51,10 @@ class CampaignResults:
     equivalence: dict[str, Any] | None = None
     """Per candidate that names a deployment artifact: the artifact flown against its policy
     (assure.campaign.equivalence), keyed by candidate name."""
+
+    def coverage_section(self) -> CoverageSection | None:
+        """The coverage section, typed (None when the campaign had no coverage phase)."""
+        return None if self.coverage is None else CoverageSection.from_dict(self.coverage)
 
     def to_dict(self) -> dict[str, Any]:
         return {

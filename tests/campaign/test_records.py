@@ -106,3 +106,16 @@ def test_a_candidate_with_a_malformed_risk_record_is_refused():
     for risk in ({"assume": "wind=0.02"}, {"delta": 0.05}, "wind=0.02", {"assume": 1, "delta": 0}):
         with pytest.raises(InputError, match="candidate field 'risk'"):
             Candidate.from_dict({**good, "risk": risk})
+
+
+def test_the_coverage_section_round_trips_and_a_malformed_one_is_refused(results):
+    from assure.results.coverage import CoverageSection
+
+    cov = CoverageSection.from_dict(results["coverage"])
+    assert cov.to_dict() == results["coverage"]
+    assert sum(len(b) for b in cov.bins().values()) == cov.n_bins
+    for bad, field in (({**results["coverage"], "counts": {"family = maze": -1}}, "counts"),
+                       ({**results["coverage"], "counts": [["family = maze", 3]]}, "counts"),
+                       ({**results["coverage"], "percent": "most"}, "percent")):
+        with pytest.raises(InputError, match=f"coverage field '{field}'"):
+            CoverageSection.from_dict(bad)
