@@ -119,3 +119,24 @@ def test_the_coverage_section_round_trips_and_a_malformed_one_is_refused(results
                        ({**results["coverage"], "percent": "most"}, "percent")):
         with pytest.raises(InputError, match=f"coverage field '{field}'"):
             CoverageSection.from_dict(bad)
+
+
+def test_the_schema_names_exactly_what_the_types_write(results):
+    """docs/results.schema.json and the types cannot drift: the closed parts of the schema
+    list exactly the fields CampaignResults, Candidate and CoverageSection write."""
+    from assure.results import CampaignResults, Candidate
+    from assure.results.coverage import CoverageSection
+
+    typed = CampaignResults.from_dict(results)
+    assert SCHEMA["additionalProperties"] is False
+    assert set(SCHEMA["properties"]) == set(typed.to_dict()) == set(SCHEMA["required"])
+    cand = SCHEMA["properties"]["candidates"]["items"]
+    written = Candidate.from_dict({"policy": "p", "shield": "mask+risk", "deployment": "p.onnx",
+                                   "risk": {"assume": "wind=0.02", "delta": 0.05,
+                                            "fallback": "halt"}}).to_dict()
+    assert cand["additionalProperties"] is False and set(cand["properties"]) == set(written)
+    assert set(cand["properties"]["risk"]["properties"]) == set(written["risk"])
+    cov = SCHEMA["properties"]["coverage"]
+    assert set(cov["properties"]) == set(CoverageSection.from_dict(results["coverage"]).to_dict())
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate({**results, "extra": 1}, SCHEMA)

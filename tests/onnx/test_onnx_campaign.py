@@ -11,6 +11,7 @@ import json
 import sys
 from pathlib import Path
 
+import jsonschema
 import pytest
 import yaml
 
@@ -20,6 +21,8 @@ from assure.campaign.run import run_campaign  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "gate"))
 from conftest import REQUIREMENTS, write_project  # noqa: E402
+
+SCHEMA = Path(__file__).parents[2] / "docs" / "results.schema.json"
 
 EQUIVALENCE = {
     "id": "REQ-E1", "statement": "The deployed artifact shall behave as the verified policy.",
@@ -98,6 +101,7 @@ def test_deployment_equivalence_is_evidence_and_gates(tmp_path: Path, mlp_policy
     assert gate.code == 1 and "REQ-E1" in gate.out
     saved = json.loads((other / "out" / "results.json").read_text())
     assert saved["equivalence"] == outcome.results["equivalence"]
+    jsonschema.validate(saved, json.loads(SCHEMA.read_text()))  # equivalence as documented
 
 
 def test_plugin_is_a_campaign_navigator(tmp_path: Path, mlp_policy: Path) -> None:
