@@ -73,7 +73,8 @@ def _need_onnx(what: str) -> None:
 
 
 def _configurations(values: list[str] | None) -> tuple[tuple[int, int], ...]:
-    from assure.evaluation.equivalence import PAPER_CONFIGURATIONS, EquivalenceOptions
+    from assure.evaluation.equivalence import EquivalenceOptions
+    from assure.world.sampling import PAPER_CONFIGURATIONS
 
     if not values:
         return EquivalenceOptions().configurations

@@ -40,9 +40,6 @@ from assure.navigators.registry import make_navigator
 from assure.world.actions import DEFAULT_MAX_STEPS, Outcome
 from assure.world.gridbatch import View
 
-PAPER_CONFIGURATIONS = ((32, 32), (32, 64), (32, 128), (32, 256),
-                        (64, 64), (64, 128), (64, 256), (64, 512))
-"""The paper's eight (size, obstacles) configurations."""
 DEFAULT_TOLERANCE = 1e-5
 """Largest move-probability difference accepted: float32 arithmetic reordered by another
 runtime moves the probabilities by ~1e-7; a changed weight moves them by far more."""

@@ -14,11 +14,10 @@ from assure.navigators.base import Navigator
 from assure.training.artifact import save_weights, write_manifest
 from assure.training.loop import TrainOptions, TrainResult, network_dict
 from assure.training.policy import PolicyNavigator, build_policy
-from assure.world.sampling import CHUNK
+from assure.world.sampling import CHUNK, PAPER_CONFIGURATIONS
 
-RELEASE_CONFIGS = ((32, 32), (32, 64), (32, 128), (32, 256), (64, 64), (64, 128), (64, 256),
-                   (64, 512))
-"""The paper's eight (size, obstacles) configurations."""
+RELEASE_CONFIGS = PAPER_CONFIGURATIONS
+"""Where a trained policy's release evaluation flies: the paper's eight configurations."""
 RELEASE_SEED = 20_200_000
 """Seed of the release evaluation's layouts (far from the training streams' seeds)."""
 _PACKAGES = ("assure", "numpy", "torch", "stable-baselines3", "sb3-contrib", "gymnasium",

@@ -17,6 +17,10 @@ from assure.limits import MAX_GRID_SIDE
 from assure.world.batch import LayoutBatch
 from assure.world.layout import Layout
 
+PAPER_CONFIGURATIONS: tuple[tuple[int, int], ...] = (
+    (32, 32), (32, 64), (32, 128), (32, 256), (64, 64), (64, 128), (64, 256), (64, 512))
+"""The paper's eight (grid size, obstacles) configurations (its Tables 1 and 2)."""
+
 CHUNK = 512
 """Layouts drawn per random call. Part of the stream's definition: changing it changes
 which layouts a seed gives."""
