@@ -7,7 +7,6 @@ from pathlib import Path
 from typing import Any
 
 from assure.errors import InputError
-from assure.inputs import read_json
 from assure.outputs import check_file_target
 
 
@@ -126,7 +125,7 @@ def _named_requirements(evidence: Any, root: str) -> str | None:
 
 
 def _read_results(path: Path) -> dict[str, Any]:
-    data = read_json(path, "results file")
-    if not isinstance(data, dict):
-        raise InputError(f"{path}: expected a JSON object with 'runs'; re-run the campaign")
-    return data
+    """results.json through its one reader (assure.results), as the report takes it."""
+    from assure.results import CampaignResults
+
+    return CampaignResults.load(path).to_dict()

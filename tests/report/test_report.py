@@ -13,6 +13,7 @@ from assure.evaluation.metrics import summarize
 from assure.evaluation.runner import evaluate_config
 from assure.navigators.registry import make_navigator
 from assure.report import render_report
+from assure.results import RESULTS_FORMAT
 from assure.safety import (
     check_requirements,
     default_ffa_path,
@@ -70,10 +71,12 @@ def real_results() -> dict:
         result = evaluate_config(nav, size, k, 120, seed=3)
         run = summarize(result) | {"kind": "paper", "suite": f"paper-{size}-{k}", "size": size,
                                    "n_obstacles": k, "shield": "off", "fault": "none",
-                                   "lengths": result.columns["steps"].tolist()}
+                                   "lengths": result.columns["steps"].tolist(),
+                                   "outcomes": result.columns["outcome"].tolist()}
         runs.append(run)
     gallery = [lay.to_dict() for lay in sample_layouts((6, 6), 5, 3, seed=1).layouts()]
-    return {"runs": runs, "distinctness": None, "coverage": {"counts": {
+    return {"format": RESULTS_FORMAT, "campaign": "report-test", "runs": runs,
+            "distinctness": None, "coverage": {"counts": {
                 "family = maze": 3, "family = spiral": 0, "density in [0, 0.2)": 5}},
             "falsification": {"counterexamples": gallery}, "training": [], "faults": [],
             "inputs": {"scenarios/campaign.yaml": "0" * 64}, "code_version": "test"}
@@ -242,3 +245,13 @@ def test_rendering_is_reproducible(rendered) -> None:
         return render_html(ctx)
 
     assert html() == html()
+
+
+def test_report_reads_results_through_the_one_reader(tmp_path: Path, rendered, run_cli) -> None:
+    """An older results.json (no format marker) is refused as the gate refuses it."""
+    _, results, _ = rendered
+    older = {k: v for k, v in results.items() if k != "format"}
+    (tmp_path / "results.json").write_text(json.dumps(older), encoding="utf-8")
+    got = run_cli("report", "--evidence", str(tmp_path), "--out", str(tmp_path / "out.html"))
+    assert got.code == 2 and "no format marker" in got.err and "re-run the campaign" in got.err
+    assert not (tmp_path / "out.html").exists()
