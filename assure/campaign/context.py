@@ -38,13 +38,17 @@ class CampaignContext:
         A finished, unchanged campaign then re-runs no phase; a changed input or new code
         re-runs exactly the phases that read it.
         """
-        text = json.dumps([phase, code_fingerprint(), inputs], sort_keys=True, default=str)
-        key = f"{phase}:{hashlib.sha256(text.encode()).hexdigest()}"
+        key = self.meta_key(phase, inputs)
         found = self.store.get_meta(key)
         if found is None:
             found = compute()
             self.store.put_meta(key, found)
         return found
+
+    def meta_key(self, phase: str, inputs: Any) -> str:
+        """The store's key of a phase result: the phase, the code and the inputs' hash."""
+        text = json.dumps([phase, code_fingerprint(), inputs], sort_keys=True, default=str)
+        return f"{phase}:{hashlib.sha256(text.encode()).hexdigest()}"
 
     @property
     def ffa_path(self) -> Path:
