@@ -152,7 +152,8 @@ def plan_units(
         for shield in shields:
             base = {**navigator_fields(name, root), **shield_fields(cfg, shield),
                     "fault": "none", "deterministic": cfg.deterministic,
-                    "max_steps": cfg.max_steps, "code": code_fingerprint()}
+                    "max_steps": cfg.max_steps, "campaign_seed": cfg.seed,
+                    "code": code_fingerprint()}
             for size, k in configs:
                 src = RandomLayouts(size, k, paper_seed(cfg.seed, size, k), episodes)
                 run = {**base, "suite": f"paper-{size}-{k}", "source": src, "kind": "paper"}
@@ -224,7 +225,8 @@ def _fault_units(
                     template = {**navigator_fields(name, root), **shield_fields(cfg, shield),
                                 "fault": fault, "suite": part.suite, "source": part.source,
                                 "kind": "fault", "code": code_fingerprint(),
-                                "deterministic": cfg.deterministic, "max_steps": cfg.max_steps}
+                                "campaign_seed": cfg.seed, "deterministic": cfg.deterministic,
+                                "max_steps": cfg.max_steps}
                     units += split(template, part.n, cfg.chunk)
     return units
 

@@ -2,9 +2,11 @@
 
 A unit is a contiguous range of episodes of one run (navigator x suite x shield x fault).
 Its key hashes everything that fixes its result (the navigator's manifest and the layouts'
-content, not where files lie), and its random seed derives from that key, so a unit gives
-the same episodes whenever, wherever and in whatever order it runs. The store keys it by
-that key and the code fingerprint: a change to either re-runs it.
+content, not where files lie). Its random draws do not derive from that key: episode ``i``
+of a run draws from (campaign seed, the run's layouts and fault, ``i``) alone
+(:mod:`assure.world.streams`), so the way a run is cut into units, the number of workers
+and the navigator flown change no episode's draws. The store keys a unit by its key and
+the code fingerprint: a change to either re-runs it.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from assure.evaluation.build import build_disturbance, build_navigator
 from assure.evaluation.runner import evaluate_layouts, run_batch
 from assure.results.layout_source import LayoutSource, RandomLayouts, content_key
 from assure.shield.risk_declaration import risk_options
+from assure.world.streams import run_seed
 
 
 @dataclass(frozen=True)
@@ -47,6 +50,9 @@ class Unit:
     """The risk part's declared model (assure.shield.risk_declaration), '' without it."""
     kind: str = "suite"
     """The run's RunKind (paper, suite, fault): how it is reported, not what it computes."""
+    campaign_seed: int = 0
+    """The campaign's seed (its stream's): with the layouts and the fault, it fixes every
+    episode's random draws."""
     code: str = ""
     """Fingerprint of the code that computes it (assure.fingerprint): part of the store key,
     not of the seed, so new code re-runs a unit with the same random draws."""
@@ -77,8 +83,15 @@ class Unit:
         return hashlib.sha256(f"{self.key}:{self.code}".encode()).hexdigest()
 
     @property
-    def seed(self) -> int:
-        return int(self.key[:8], 16)
+    def episode_seed(self) -> int:
+        """Seed of the run's episode streams: campaign seed, layouts' content and fault.
+
+        Not the navigator, shield or move mode: every navigator flown on these layouts
+        meets the same fault draws (common random numbers), which is what pairs its
+        episodes with another's. Not ``start``/``stop``: chunking changes nothing.
+        """
+        return run_seed(self.campaign_seed, sorted(content_key(self.source).items()),
+                        self.fault)
 
 
 def split(
@@ -97,6 +110,8 @@ def execute(unit: Unit) -> dict[str, np.ndarray]:
     src = unit.source
     if isinstance(src, RandomLayouts):
         batch = src.batch(unit.stop).subset(slice(unit.start, unit.stop))
-        return run_batch(navigator, batch, seed=unit.seed, **kw)
+        index = np.arange(unit.start, unit.stop)
+        return run_batch(navigator, batch, seed=unit.episode_seed, index=index, **kw)
     layouts = src.layouts()[unit.start : unit.stop]
-    return evaluate_layouts(navigator, layouts, seed=unit.seed, **kw).columns
+    return evaluate_layouts(navigator, layouts, seed=unit.episode_seed, first=unit.start,
+                            **kw).columns

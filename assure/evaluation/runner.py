@@ -15,6 +15,7 @@ from assure.world.geometry import shortest_lengths
 from assure.world.gridbatch import GridBatch, View
 from assure.world.layout import Layout
 from assure.world.sampling import check_config, sample_layouts
+from assure.world.streams import Draws, EpisodeStreams
 
 BATCH = 2000
 """Episodes stepped together; bounds memory on large grids."""
@@ -23,11 +24,11 @@ BATCH = 2000
 class Disturbance(Protocol):
     """A fault model between the world and the navigator (sensor faults, wind, ...)."""
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+    def perturb_view(self, view: View, rng: Draws) -> View:
         """What the navigator sees instead of the truth."""
 
     def perturb_actions(
-        self, actions: np.ndarray, view: View, rng: np.random.Generator
+        self, actions: np.ndarray, view: View, rng: Draws
     ) -> np.ndarray:
         """What the world executes instead of the commanded moves."""
 
@@ -61,23 +62,31 @@ def run_batch(
     *,
     deterministic: bool = False,
     seed: int = 0,
+    index: np.ndarray | None = None,
     max_steps: int = DEFAULT_MAX_STEPS,
     disturbance: Disturbance | None = None,
 ) -> dict[str, np.ndarray]:
-    """Step every layout's episode to its end; columns of per-episode results."""
-    rng = np.random.default_rng([seed, 1])
+    """Step every layout's episode to its end; columns of per-episode results.
+
+    Row ``r`` is episode ``index[r]`` (default ``r``) of the run ``seed``: its random draws
+    come from that pair alone (:mod:`assure.world.streams`), whatever else is in the batch.
+    """
+    rows = np.arange(len(layouts)) if index is None else np.asarray(index)
+    streams = EpisodeStreams.of_run(seed, rows)
     world = GridBatch(layouts, max_steps=max_steps)
     view = world.view()
     state = navigator.initial_state(len(world), view)
     if hasattr(disturbance, "start"):  # stateful fault models (bursts) begin afresh
         disturbance.start(len(world))
+    step = 0
     while not world.done.all():
-        seen = disturbance.perturb_view(view, rng) if disturbance else view
-        actions, state = navigator.predict(seen, state, deterministic, rng)
+        seen = disturbance.perturb_view(view, streams.at(step, "sense")) if disturbance else view
+        actions, state = navigator.predict(seen, state, deterministic, streams.at(step, "move"))
         if disturbance:
-            actions = disturbance.perturb_actions(actions, view, rng)
+            actions = disturbance.perturb_actions(actions, view, streams.at(step, "act"))
         world.step(actions)
         view = world.view()
+        step += 1
     columns = {
         "layout": np.asarray(world.labels, dtype=object),
         "size": np.full(len(world), layouts.size[0]),
@@ -119,16 +128,20 @@ def evaluate_config(
     check_config((size, size), n_obstacles)
     layouts = sample_layouts((size, size), n_obstacles, episodes, seed)
     parts = [
-        run_batch(navigator, layouts.subset(slice(i, i + BATCH)), seed=seed + i, **kwargs)
+        run_batch(navigator, layouts.subset(slice(i, i + BATCH)), seed=seed,
+                  index=np.arange(i, min(i + BATCH, episodes)), **kwargs)
         for i in range(0, episodes, BATCH)
     ]
     return EvalResult(navigator.name, kwargs.get("deterministic", False), _concat(parts))
 
 
 def evaluate_layouts(
-    navigator: Navigator, layouts: Sequence[Layout], seed: int = 0, **kwargs: Any
+    navigator: Navigator, layouts: Sequence[Layout], seed: int = 0, first: int = 0,
+    **kwargs: Any
 ) -> EvalResult:
     """Every layout of a suite once, batched by grid size; records in suite order.
+
+    Layout ``i`` is episode ``first + i`` of the run ``seed`` (its random draws).
 
     Example:
         >>> from assure.navigators.planner import PlannerNavigator
@@ -140,9 +153,11 @@ def evaluate_layouts(
     """
     order, parts = [], []
     for idx, batch in group_by_size(layouts):
+        idx = np.asarray(idx)
         for i in range(0, len(idx), BATCH):
             chunk = batch.subset(slice(i, i + BATCH))
-            parts.append(run_batch(navigator, chunk, seed=seed + i, **kwargs))
+            parts.append(run_batch(navigator, chunk, seed=seed, index=first + idx[i : i + BATCH],
+                                   **kwargs))
             order.extend(idx[i : i + BATCH])
     columns = _concat(parts)
     inverse = np.argsort(np.asarray(order), kind="stable")

@@ -18,6 +18,7 @@ import numpy as np
 
 from assure.world.actions import HALT
 from assure.world.gridbatch import View
+from assure.world.streams import Draws
 
 
 class Navigator(ABC):
@@ -44,14 +45,14 @@ class Navigator(ABC):
         """Move probabilities (B, 4) over N, E, S, W and the next memory."""
 
     def predict(
-        self, view: View, state: Any, deterministic: bool, rng: np.random.Generator
+        self, view: View, state: Any, deterministic: bool, rng: Draws
     ) -> tuple[np.ndarray, Any]:
         """Moves (B,) (HALT where the distribution is all zero) and the next memory."""
         probs, state = self.distribution(view, state)
         return choose(probs, deterministic, rng), state
 
 
-def choose(probs: np.ndarray, deterministic: bool, rng: np.random.Generator) -> np.ndarray:
+def choose(probs: np.ndarray, deterministic: bool, rng: Draws) -> np.ndarray:
     """Most probable move (first on ties) or a sample; HALT for all-zero rows.
 
     Draws one uniform number per row whatever the mode, so a seed gives the same random

@@ -48,6 +48,7 @@ from assure.world.actions import ACTION_NAMES, HALT, HOVER
 from assure.world.batch import LayoutBatch
 from assure.world.gridbatch import GridBatch, View
 from assure.world.sampling import sample_layouts
+from assure.world.streams import Draws, EpisodeStreams
 
 PROBE_SIZE = (8, 8)
 """Grid of the probe: small, so per-cell memory (planner, shield memory) costs little."""
@@ -114,9 +115,9 @@ def _check_reset(navigator: Navigator, layouts: LayoutBatch, opt: ProbeOptions) 
     """Restart every other row mid-flight and compare with an untouched and a fresh copy."""
     world = GridBatch(layouts)
     state = _initial(navigator, world, "reset_state")
-    rng = np.random.default_rng(opt.seed)
-    for _ in range(opt.n_warm):
-        state = _fly(navigator, world, state, rng, "reset_state")
+    streams = EpisodeStreams.of_run(opt.seed, np.arange(len(world)))
+    for t in range(opt.n_warm):
+        state = _fly(navigator, world, state, streams.at(t, "move"), "reset_state")
     view = world.view()
     index, kept = np.arange(0, len(world), 2), np.arange(1, len(world), 2)
     untouched, fresh = copy.deepcopy(state), _initial(navigator, world, "reset_state")
@@ -156,9 +157,10 @@ def _rollout(
     """The moves (steps, B) of one sampled rollout, and its episode_stats."""
     world = GridBatch(layouts)
     state = _initial(navigator, world, "same seed, same moves")
-    rng, moves = np.random.default_rng(opt.seed), []
-    for _ in range(opt.n_steps):
+    streams, moves = EpisodeStreams.of_run(opt.seed, np.arange(len(world))), []
+    for t in range(opt.n_steps):
         view = world.view()
+        rng = streams.at(t, "move")  # what the evaluator passes (assure.world.streams)
         actions, state = _predict(navigator, view, state, rng, "same seed, same moves")
         moves.append(actions)
         world.step(actions)
@@ -170,7 +172,7 @@ def _initial(navigator: Navigator, world: GridBatch, prop: str) -> Any:
 
 
 def _fly(
-    navigator: Navigator, world: GridBatch, state: Any, rng: np.random.Generator, prop: str
+    navigator: Navigator, world: GridBatch, state: Any, rng: Draws, prop: str
 ) -> Any:
     """One sampled step of ``world`` by ``predict`` (as the evaluator flies it)."""
     actions, state = _predict(navigator, world.view(), state, rng, prop)
@@ -236,7 +238,7 @@ def _negative(row: np.ndarray) -> str:
 
 
 def _predict(
-    navigator: Navigator, view: View, state: Any, rng: np.random.Generator, prop: str
+    navigator: Navigator, view: View, state: Any, rng: Draws, prop: str
 ) -> tuple[np.ndarray, Any]:
     """``navigator.predict`` (sampled), its moves checked."""
     out = _call(navigator, prop, "predict", view, state, False, rng)

@@ -29,6 +29,7 @@ from assure.shield.base import NavigatorWrapper, WrappedState, active_rows
 from assure.shield.sensing import at_neighbours, record_free_readings, record_visit
 from assure.world.actions import HALT, HOVER
 from assure.world.gridbatch import View
+from assure.world.streams import Draws
 
 
 @dataclass
@@ -75,7 +76,7 @@ class ConfirmingNavigator(NavigatorWrapper):
         return probs, state
 
     def predict(
-        self, view: View, state: WrappedState, deterministic: bool, rng: np.random.Generator
+        self, view: View, state: WrappedState, deterministic: bool, rng: Draws
     ) -> tuple[np.ndarray, WrappedState]:
         own, active = state.own, active_rows(view)
         record_free_readings(own.reads, view, active)

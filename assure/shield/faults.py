@@ -38,21 +38,22 @@ from assure.errors import InputError
 from assure.limits import MAX_GPS_SIGMA
 from assure.world.actions import HALT
 from assure.world.gridbatch import View, goal_direction
+from assure.world.streams import Draws
 
 
 class _Fault:
     """Defaults for a fault model that changes only the view or only the actions."""
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+    def perturb_view(self, view: View, rng: Draws) -> View:
         return view
 
     def perturb_actions(
-        self, actions: np.ndarray, view: View, rng: np.random.Generator
+        self, actions: np.ndarray, view: View, rng: Draws
     ) -> np.ndarray:
         return actions
 
 
-def _misread(view: View, rng: np.random.Generator, p: float, reading: float) -> View:
+def _misread(view: View, rng: Draws, p: float, reading: float) -> View:
     """Each obstacle reading replaced by ``reading`` with probability ``p`` (one draw per
     neighbour and step, so a miss model and a phantom model of one seed draw alike)."""
     obs = view.obs.copy()
@@ -68,7 +69,7 @@ class SensorMiss(_Fault):
     p: float
     """Probability that a blocked neighbour reads free, per neighbour and step."""
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+    def perturb_view(self, view: View, rng: Draws) -> View:
         return _misread(view, rng, self.p, 0.0)
 
 
@@ -79,7 +80,7 @@ class GPSNoise(_Fault):
     sigma: float
     """Standard deviation of the error per axis, in cells."""
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+    def perturb_view(self, view: View, rng: Draws) -> View:
         w, h = view.size
         noise = np.rint(rng.normal(0.0, self.sigma, view.position.shape)).astype(np.int64)
         pos = view.position + noise
@@ -98,7 +99,7 @@ class Wind(_Fault):
     """Probability that an executed move is displaced to a side direction."""
 
     def perturb_actions(
-        self, actions: np.ndarray, view: View, rng: np.random.Generator
+        self, actions: np.ndarray, view: View, rng: Draws
     ) -> np.ndarray:
         gust = (rng.random(actions.shape[0]) < self.q) & (actions < HALT)
         side = np.where(rng.random(actions.shape[0]) < 0.5, 1, 3)
@@ -112,7 +113,7 @@ class Phantom(_Fault):
     p: float
     """Probability that a free neighbour reads blocked, per neighbour and step."""
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+    def perturb_view(self, view: View, rng: Draws) -> View:
         return _misread(view, rng, self.p, 1.0)
 
 
@@ -149,7 +150,7 @@ class SensorBurst(_Stateful):
     """Probability per step that a working sensor fails for BURST_STEPS steps."""
     memory: _Memory = field(default_factory=_Memory, compare=False, repr=False)
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+    def perturb_view(self, view: View, rng: Draws) -> View:
         left = self.memory.get((view.obs.shape[0],), 0)
         start = (left == 0) & (rng.random(len(left)) < self.p)
         left[start] = BURST_STEPS
@@ -167,7 +168,7 @@ class AnomalyNoise(_Fault):
     sigma: float
     """Standard deviation added to each of dx, dy (the reading's scale is 1)."""
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+    def perturb_view(self, view: View, rng: Draws) -> View:
         obs = view.obs.copy()
         noisy = obs[:, 4:] + rng.normal(0.0, self.sigma, (obs.shape[0], 2))
         peak = np.abs(noisy).max(axis=1, keepdims=True)
@@ -182,7 +183,7 @@ class AnomalyDropout(_Fault):
     p: float
     """Probability per step that the reading drops out."""
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+    def perturb_view(self, view: View, rng: Draws) -> View:
         obs = view.obs.copy()
         lost = rng.random(obs.shape[0]) < self.p
         obs[lost, 4:] = 0.0
@@ -197,7 +198,7 @@ class AnomalyStuck(_Stateful):
     """Probability per step that the drone gets its previous reading again."""
     memory: _Memory = field(default_factory=_Memory, compare=False, repr=False)
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+    def perturb_view(self, view: View, rng: Draws) -> View:
         last = self.memory.get((view.obs.shape[0], 2), view.obs[:, 4:])
         stuck = rng.random(len(last)) < self.p
         obs = view.obs.copy()
@@ -223,13 +224,13 @@ class FaultSet:
             if isinstance(model, _Stateful):
                 model.start(n)
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+    def perturb_view(self, view: View, rng: Draws) -> View:
         for model in self.models:
             view = model.perturb_view(view, rng)
         return view
 
     def perturb_actions(
-        self, actions: np.ndarray, view: View, rng: np.random.Generator
+        self, actions: np.ndarray, view: View, rng: Draws
     ) -> np.ndarray:
         for model in self.models:
             actions = model.perturb_actions(actions, view, rng)

@@ -49,6 +49,7 @@ from assure.shield.sensing import (
 )
 from assure.world.actions import HALT
 from assure.world.gridbatch import View
+from assure.world.streams import Draws
 
 
 def safe_distribution(probs: np.ndarray, blocked: np.ndarray) -> np.ndarray:
@@ -273,7 +274,7 @@ class ShieldedNavigator(NavigatorWrapper):
         return safe_distribution(probs, self.blocked_moves(view, state.own)), state
 
     def predict(
-        self, view: View, state: WrappedState, deterministic: bool, rng: np.random.Generator
+        self, view: View, state: WrappedState, deterministic: bool, rng: Draws
     ) -> tuple[np.ndarray, WrappedState]:
         """The navigator's move where safe, else the shield's; overrides are logged."""
         probs, state.inner = self.inner.distribution(view, state.inner)
