@@ -2,10 +2,14 @@
 
 The candidate passes a run only when the one-sided ``1 - alpha`` lower confidence bound of
 ``p_candidate - p_baseline`` (success rates) is above ``-margin``: the evidence must show it
-is no worse, rather than fail to show it is worse. The bound is the lower limit of the
+is no worse, rather than fail to show it is worse. Where both ran the same episodes (the
+same layouts under the same conditions) the comparison is matched pair by pair: Tango's
+score limit at an exact critical value (:mod:`assure.gate.matched_pairs`), whose size is at
+most ``alpha`` for every discordance pattern, also the nested one where the candidate fails
+every episode the baseline fails and more (the paired Newcombe limit used before reached
+6.6% there, docs/benchmarks.md). Otherwise unpaired on counts: the lower limit of the
 two-sided ``1 - 2 alpha`` Newcombe hybrid score interval (:mod:`assure.gate.intervals`),
-paired on per-episode outcomes where both ran the same layouts with the same seeds, else
-unpaired on counts.
+whose size holds (docs/benchmarks.md).
 
 Each run ends in one of four states:
 
@@ -22,15 +26,16 @@ step-down: the runs sorted by p-value, the i-th of m (from 0) passes at level
 ``alpha / (m - i)`` if all before it passed. Every run is reported with its bound at the
 level it was judged at; once one fails, the rest are judged at that level. m counts every
 compared run, also the missing and the too small ones (conservative: those fail anyway).
-The p-value of H0 ``diff <= -margin`` inverts the interval: the smallest one-sided level at
-which the bound clears ``-margin``, found by bisection on z (``p = 1 - Phi(z*)``); it is 1
-when not even the point estimate clears the margin.
+The p-value of H0 ``diff <= -margin``: for matched pairs the exact p-value of the score
+test; unpaired, it inverts the interval: the smallest one-sided level at which the bound
+clears ``-margin``, found by bisection on z (``p = 1 - Phi(z*)``); it is 1 when not even the
+point estimate clears the margin.
 
 Example:
     >>> same = [True] * 1900 + [False] * 100
     >>> (c,) = compare_runs([RunPair(("paper-32-128", "mask", "none"), same, same)])
     >>> c.status.value, c.method, round(c.lower, 4), c.alpha
-    ('pass', 'paired-newcombe', -0.0015, 0.05)
+    ('pass', 'paired-tango-exact', -0.0014, 0.05)
 """
 
 from __future__ import annotations
@@ -44,7 +49,9 @@ from typing import Any
 from scipy.stats import norm
 
 from assure.errors import InputError
-from assure.gate.intervals import PairedTable, paired_limits, unpaired_limits
+from assure.gate import matched_pairs
+from assure.gate.intervals import PairedTable, unpaired_limits
+from assure.gate.matched_pairs import critical_z, score_lower
 
 
 class Status(StrEnum):
@@ -103,7 +110,7 @@ class Comparison:
     p_value: float
     """p-value of H0 ``diff <= -margin`` (unadjusted); 1 when not testable."""
     method: str
-    """``paired-newcombe``, ``unpaired-newcombe`` or ``none``."""
+    """``paired-tango-exact``, ``unpaired-newcombe`` or ``none``."""
     candidate: Counts | None
     baseline: Counts
     table: PairedTable | None = None
@@ -203,15 +210,18 @@ class _Test:
     def method(self) -> str:
         if self.candidate is None:
             return "none"
-        return "paired-newcombe" if self.table else "unpaired-newcombe"
+        return "paired-tango-exact" if self.table else "unpaired-newcombe"
 
     def bound(self, alpha: float) -> float:
         """The one-sided lower bound at level ``alpha``."""
+        t = self.table
+        if t is not None:
+            z = critical_z(t.n, float(self.pair.margin), float(alpha))
+            return score_lower(t.both, t.gained, t.lost, t.neither, z)
         return self._lower(float(norm.isf(alpha)))
 
     def _lower(self, z: float) -> float:
-        if self.table is not None:
-            return paired_limits(self.table, z)[0]
+        """Unpaired: the Newcombe limit at critical value ``z``."""
         c, b = self._candidate, self.baseline
         return unpaired_limits(c.successes, c.episodes, b.successes, b.episodes, z)[0]
 
@@ -232,7 +242,12 @@ class _Test:
         return replace(self, candidate=Counts(round(b.successes / b.episodes * n), n))
 
     def p(self) -> float:
-        """Smallest one-sided level whose bound clears -margin (bisection on z)."""
+        """Exact p-value (matched pairs); else the smallest one-sided level whose bound
+        clears -margin (bisection on z)."""
+        t = self.table
+        if t is not None:
+            return matched_pairs.p_value(t.gained, t.lost, t.n, float(self.pair.margin))
+
         def clears(z: float) -> bool:
             return self._lower(z) > -self.pair.margin
 

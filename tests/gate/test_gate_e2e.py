@@ -127,7 +127,7 @@ def test_the_released_model_compared_with_itself_passes(evidence, project):
     result = _gate(evidence, baseline_dir=project / "out")
     assert result.passed, result.regressions
     assert result.baseline.comparisons and all(c.passes for c in result.baseline.comparisons)
-    assert {c.method for c in result.baseline.comparisons} == {"paired-newcombe"}
+    assert {c.method for c in result.baseline.comparisons} == {"paired-tango-exact"}
 
 
 @pytest.mark.parametrize("mangle", ["no-results", "old-format", "not-json"])

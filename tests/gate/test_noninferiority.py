@@ -49,7 +49,7 @@ def test_unpaired_1990_of_2000_against_1985_of_2000_passes():
 def test_paired_identical_outcomes_on_2000_episodes_pass_whatever_the_rate(rate):
     outcomes = episodes(round(rate * 2000), 2000)
     (c,) = compare_runs([RunPair("run", outcomes, list(outcomes))])
-    assert c.passes and c.method == "paired-newcombe"
+    assert c.passes and c.method == "paired-tango-exact"
     assert -0.002 < c.lower < 0.0  # a bound, not a Wald interval of zero width
 
 
