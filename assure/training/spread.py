@@ -2,7 +2,12 @@
 
 A safety case reports how much a result depends on the training seed, not one lucky run.
 The interval is Student's t interval for the mean over the seeds (n - 1 degrees of
-freedom); with a single seed it is undefined (None).
+freedom, the quantile from scipy at every df: the normal 1.96 is 11% too narrow at 11 df);
+with a single seed it is undefined (None).
+
+Example:
+    >>> [round(t975(df), 3) for df in (1, 2, 11, 30)]
+    [12.706, 4.303, 2.201, 2.042]
 """
 
 from __future__ import annotations
@@ -11,10 +16,12 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
-T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228)
-"""Two-sided 95% quantiles of Student's t for 1..10 degrees of freedom."""
-Z975 = 1.960
-"""Beyond 10 degrees of freedom the normal quantile is close enough (t(30) = 2.042)."""
+from scipy.stats import t as student_t
+
+
+def t975(df: int) -> float:
+    """The two-sided 95% quantile of Student's t with ``df`` degrees of freedom."""
+    return float(student_t.ppf(0.975, df))
 
 
 def spread(values: Sequence[float]) -> dict[str, Any]:
@@ -27,8 +34,7 @@ def spread(values: Sequence[float]) -> dict[str, Any]:
                            "std": None, "ci95": None}
     if n > 1:
         std = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
-        t = T975[n - 2] if n - 1 <= len(T975) else Z975
-        half = t * std / math.sqrt(n)
+        half = t975(n - 1) * std / math.sqrt(n)
         out.update(std=std, ci95=[mean - half, mean + half])
     return out
 

@@ -20,3 +20,11 @@ def test_one_seed_has_no_interval_and_columns_must_agree() -> None:
     assert [c["max"] for c in column_spread([[1, 2], [3, 0]])] == [3, 2]
     with pytest.raises(ValueError):
         column_spread([[1, 2], [3]])
+
+
+def test_twelve_seeds_take_students_t_with_eleven_degrees_of_freedom_not_the_normal():
+    values = [float(v) for v in range(12)]
+    out = spread(values)
+    half = (out["ci95"][1] - out["ci95"][0]) / 2
+    se = out["std"] / 12 ** 0.5
+    assert half / se == pytest.approx(2.201, abs=1e-3)  # 1.96 would be 11% too narrow
