@@ -50,6 +50,7 @@ def _run_record(units: list[Unit], store: ResultStore, tags: Tags) -> RunRecord:
         layout_labels=(tuple(str(v) for v in columns["layout"])
                        if first.kind == RunKind.SUITE else None),
         configuration=_configuration(first), risk=risk_record(first.risk),
+        conditions=first.conditions,
     )
 
 

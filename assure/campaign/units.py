@@ -20,9 +20,10 @@ import numpy as np
 
 from assure.evaluation.build import build_disturbance, build_navigator
 from assure.evaluation.runner import evaluate_layouts, run_batch
+from assure.results.conditions import MoveMode, RunConditions
 from assure.results.layout_source import LayoutSource, RandomLayouts, content_key
 from assure.shield.risk_declaration import risk_options
-from assure.world.streams import run_seed
+from assure.world.streams import STREAM_VERSION, run_seed
 
 
 @dataclass(frozen=True)
@@ -81,6 +82,12 @@ class Unit:
     def store_key(self) -> str:
         """Key of the stored result: the content key and the code fingerprint."""
         return hashlib.sha256(f"{self.key}:{self.code}".encode()).hexdigest()
+
+    @property
+    def conditions(self) -> RunConditions:
+        """What the run flew under, besides its navigator and layouts (the run record's)."""
+        return RunConditions(self.max_steps, MoveMode.of(self.deterministic), STREAM_VERSION,
+                             self.fault, self.shield, self.risk)
 
     @property
     def episode_seed(self) -> int:

@@ -7,6 +7,10 @@
 # Checked by `assure requirements check assure/data/requirements.yaml`.
 version: 1
 
+# The deployed conditions (assure.results.conditions): every criterion counts only runs
+# flown under them; a campaign at another step limit or move mode is no evidence here.
+conditions: {max_steps: 1000, moves: sampled}
+
 # Values the campaign passes to its checks (assure.safety.distinct_thresholds, coverage).
 thresholds:
   coverage_percent: 95.0

@@ -3,8 +3,12 @@
 Which runs are compared, and at what margin, comes from the candidate campaign's
 ``comparisons`` (its config): each paper configuration and the edge-case suite by a
 non-inferiority bound (assure.gate.noninferiority), regression suites layout by layout
-(assure.gate.layout_regressions). Runs are paired when both ran the same layouts in the
-same order (the same layout source), else compared unpaired.
+(assure.gate.layout_regressions). A run is compared only with one flown under the same
+conditions (step limit, move mode, random-stream derivation, fault, shield and its options:
+assure.results.conditions); across conditions the comparison is refused, naming the
+difference (a 20,000-step candidate turns the baseline's timeouts into successes). Runs are
+paired when both also ran the same layouts in the same order (the same layout source),
+else compared unpaired.
 """
 
 from __future__ import annotations
@@ -31,11 +35,14 @@ class BaselineVerdict:
     regressions: list[LayoutRegression] = field(default_factory=list)
     missing_layout_runs: list[str] = field(default_factory=list)
     """Per-layout suites the baseline ran and the candidate did not."""
+    unmatched: list[str] = field(default_factory=list)
+    """Runs refused because they flew under other conditions than the baseline's."""
 
     @property
     def failures(self) -> list[str]:
         bad = [c.sentence() for c in self.comparisons if not c.passes]
-        return bad + [r.sentence() for r in self.regressions] + self.missing_layout_runs
+        return (self.unmatched + bad + [r.sentence() for r in self.regressions]
+                + self.missing_layout_runs)
 
 
 def compare_with_baseline(
@@ -46,12 +53,16 @@ def compare_with_baseline(
     alpha = float(spec.get("alpha", 0.05))
     mine = deployed_runs(results, candidate)
     theirs = deployed_runs(base, base_candidate)
-    pairs, regressions, missing = [], [], []
+    pairs, regressions, missing, unmatched = [], [], [], []
     for key, run in theirs.items():
         rule = _rule(spec, key[0])
         if rule is None:
             continue
         other = mine.get(key)
+        refusal = _unmatched(key, other, run)
+        if refusal:
+            unmatched.append(refusal)
+            continue
         if rule.get("per_layout"):
             if other is None:
                 missing.append(f"{'/'.join(key)}: the baseline ran it, the candidate did not")
@@ -59,7 +70,7 @@ def compare_with_baseline(
             regressions += layout_regressions(_episodes(other), _episodes(run))
             continue
         pairs.append(_pair(key, other, run, rule))
-    return BaselineVerdict(compare_runs(pairs, alpha), regressions, missing)
+    return BaselineVerdict(compare_runs(pairs, alpha), regressions, missing, unmatched)
 
 
 def deployed_runs(results: CampaignResults, cand: Candidate) -> dict[RunKey, RunRecord]:
@@ -73,8 +84,24 @@ def _rule(spec: dict[str, Any], suite: str) -> dict[str, Any] | None:
                 None)
 
 
+def _unmatched(key: RunKey, mine: RunRecord | None, base: RunRecord) -> str:
+    """Why the two runs cannot be compared at all ('' when they can, or mine is missing)."""
+    if mine is None:
+        return ""
+    head = f"{' / '.join(key)}: not compared with the baseline"
+    if mine.conditions is None or base.conditions is None:
+        side = "candidate's" if mine.conditions is None else "baseline's"
+        return (f"{head}: the {side} run records no run conditions (results written before "
+                "they were recorded); re-run that campaign")
+    diff = mine.conditions.differences(base.conditions)
+    if diff:
+        return (f"{head}: it flew under other conditions ({'; '.join(diff)}, candidate vs "
+                "baseline); re-run the candidate under the baseline's conditions")
+    return ""
+
+
 def _pair(key: RunKey, mine: RunRecord | None, base: RunRecord, rule: dict) -> RunPair:
-    paired = mine is not None and mine.layout_source == base.layout_source and bool(
+    paired = mine is not None and mine.pairing_key == base.pairing_key and bool(
         base.layout_source) and len(mine.outcomes) == len(base.outcomes)
     return RunPair(key, None if mine is None else _wins(mine), _wins(base), paired=paired,
                    margin=float(rule.get("margin", 0.01)),

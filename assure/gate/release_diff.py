@@ -148,7 +148,8 @@ def _candidate_diff(now: EvidenceFolder, then: EvidenceFolder, cand: Candidate,
     runs = [RunChange(k, Rates.of(theirs.get(k)), Rates.of(mine.get(k)), by_key.get(k),
                       _per_layout(rules, k[0]))
             for k in sorted(set(mine) | set(theirs))]
-    regressions = [r.sentence() for r in verdict.regressions] + verdict.missing_layout_runs
+    regressions = (verdict.unmatched + [r.sentence() for r in verdict.regressions]
+                   + verdict.missing_layout_runs)
     return CandidateDiff(cand.name, base_name, gate, reasons,
                          _requirements(now, then, cand.name, base_name), runs, regressions,
                          notes)

@@ -23,6 +23,7 @@ from enum import StrEnum
 from typing import Any
 
 from assure.errors import InputError
+from assure.results.conditions import RunConditions
 from assure.world.actions import Outcome
 
 
@@ -58,7 +59,8 @@ IDENTITY = ("kind", "navigator", "shield", "fault", "suite", "size", "n_obstacle
             "deterministic")
 COUNTS = tuple(f.name for f in fields(Counts))
 EPISODES = ("lengths", "outcomes")
-OPTIONAL = ("tags_outcomes", "layout_source", "layout_labels", "configuration", "risk")
+OPTIONAL = ("tags_outcomes", "layout_source", "layout_labels", "configuration", "risk",
+            "conditions")
 
 
 @dataclass(frozen=True)
@@ -94,6 +96,14 @@ class RunRecord:
     """Where a fault run flew: ``32/128`` (random layouts) or a suite's name; None else."""
     risk: dict[str, Any] | None = None
     """The risk part's declared model (``assume``, ``delta``, ``fallback``), shields with it."""
+    conditions: RunConditions | None = None
+    """Step limit, move mode, random-stream derivation, fault and shield it flew under
+    (None only in results written before they were recorded: such a run pairs with none)."""
+
+    @property
+    def pairing_key(self) -> tuple[str, RunConditions | None]:
+        """Equal in two runs: episode i of one matches episode i of the other."""
+        return self.layout_source, self.conditions
 
     @property
     def config(self) -> str | None:
@@ -125,6 +135,8 @@ class RunRecord:
         for key in ("configuration", "risk"):
             if getattr(self, key) is not None:
                 out[key] = getattr(self, key)
+        if self.conditions is not None:
+            out["conditions"] = self.conditions.to_dict()
         return out
 
     @classmethod
@@ -153,7 +165,13 @@ class RunRecord:
                    {k: v for k, v in data.items() if k not in rest}, data.get("tags_outcomes"),
                    str(data.get("layout_source", "")),
                    tuple(labels) if labels is not None else None,
-                   _optional_text(data, "configuration", where), _risk(data, where))
+                   _optional_text(data, "configuration", where), _risk(data, where),
+                   _conditions(data, where))
+
+
+def _conditions(data: dict[str, Any], where: str) -> RunConditions | None:
+    value = data.get("conditions")
+    return None if value is None else RunConditions.from_dict(value, where)
 
 
 def _count(data: dict[str, Any], key: str, where: str) -> int:

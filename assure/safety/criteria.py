@@ -42,7 +42,16 @@ def _matches(run: dict[str, Any], sel: Selection, deployed: str | None) -> bool:
             return False
     if any(fnmatch.fnmatchcase(run_key(run, "suite"), pat) for pat in sel.exclude_suite):
         return False
+    if sel.conditions is not None and not _flown_under(run, sel):
+        return False
     return sel.deterministic is None or bool(run.get("deterministic")) == sel.deterministic
+
+
+def _flown_under(run: dict[str, Any], sel: Selection) -> bool:
+    """The run recorded the pinned conditions (a run that recorded none is not evidence)."""
+    have = run.get("conditions")
+    pinned = sel.conditions.model_dump() if sel.conditions is not None else {}
+    return isinstance(have, dict) and all(have.get(k) == v for k, v in pinned.items())
 
 
 def _match(value: str, pattern: str, key: str, deployed: str | None) -> bool:

@@ -52,7 +52,9 @@ def check_proportion(
 def describe(crit: Proportion, results: dict[str, Any] | None = None) -> str:
     """The selection in words: ``suite paper-*, shield mask|mask+rta, fault none``."""
     sel = crit.select.model_dump(exclude_defaults=True)
+    pinned = sel.pop("conditions", None)
     parts = [f"{k} {'|'.join(v) if isinstance(v, list) else v}" for k, v in sel.items()]
+    parts += [f"{k} {v}" for k, v in (pinned or {}).items()]
     text = ", ".join(parts) or "any run"
     shield = candidate_shield(results or {})
     if DEPLOYED in crit.select.shield and shield:

@@ -31,6 +31,15 @@ DEPLOYED = "deployed"
 EXPR_PATTERN = r"^\s*[a-z_][a-z0-9_]*(\s*[+-]\s*[a-z_][a-z0-9_]*)*\s*$"
 
 
+class PinnedConditions(Strict):
+    """The deployed run conditions: a run flown under others is not evidence for the case."""
+
+    max_steps: int = Field(ge=1)
+    """The deployed step limit (the campaign's ``max_steps``)."""
+    moves: Literal["sampled", "deterministic"]
+    """The deployed move mode."""
+
+
 class Selection(Strict):
     """Which campaign runs a criterion looks at; each field a list of shell-style globs."""
 
@@ -49,6 +58,8 @@ class Selection(Strict):
     """Only deterministic (true) or sampled (false) runs; null for both."""
     exclude_suite: list[str] = []
     """Suites left out even when ``suite`` matches them, e.g. ``["paper-*"]``."""
+    conditions: PinnedConditions | None = None
+    """Only runs flown under these conditions (the file's ``conditions`` by default)."""
 
     @field_validator("shield")
     @classmethod
@@ -180,6 +191,9 @@ class RequirementSet(Strict):
 
     version: Literal[1] = 1
     """File format version (only 1 exists)."""
+    conditions: PinnedConditions | None = None
+    """The deployed conditions every criterion's runs must have flown under (a selection
+    may set its own); None: any (then a 20,000-step run could show a 1000-step claim)."""
     thresholds: dict[str, Any] = {}
     """Values the campaign passes to its checks (coverage threshold, distinctness limits)."""
 
@@ -211,6 +225,7 @@ def load_requirements(path: str | Path) -> RequirementSet:
     _check_ids(reqs, data, path)
     _check_proportions(reqs, data, path)
     reqs = _resolve_thresholds(reqs, data, path)
+    reqs = _pin_conditions(reqs)
     return reqs.model_copy(update={"source": str(path), "sha256": sha256_file(path)})
 
 
@@ -268,6 +283,20 @@ def _check_suite_names(c: Proportion, data: Any, at: tuple, path: str | Path) ->
         if name in c.require_suites[:i]:
             raise fail(path, data, (*at, i), f"suite '{name}' is listed twice",
                        "list each suite once")
+
+
+def _pin_conditions(reqs: RequirementSet) -> RequirementSet:
+    """Copy the file's ``conditions`` into every selection that does not set its own."""
+    if reqs.conditions is None:
+        return reqs
+    out = []
+    for req in reqs.requirements:
+        crit = [c.model_copy(update={"select": c.select.model_copy(
+                    update={"conditions": reqs.conditions})})
+                if isinstance(c, Proportion) and c.select.conditions is None else c
+                for c in req.criteria]
+        out.append(req.model_copy(update={"criteria": crit}))
+    return reqs.model_copy(update={"requirements": out})
 
 
 def _resolve_thresholds(reqs: RequirementSet, data: Any, path: str | Path) -> RequirementSet:

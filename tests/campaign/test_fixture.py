@@ -20,7 +20,11 @@ requirements file's hash changed. The runs that were there before are unchanged.
 structural change that alters any result or verdict shows up here; a deliberate one
 rewrites the expected files and says why. The results contract (issue 22) moved the types
 into assure/results/ and added one thing only: results.json's ``format`` marker, checked
-apart here; the rest of both files is as it was.
+apart here; the rest of both files is as it was. The statistics work (issue 25) rewrote both on
+purpose: every episode's random draws now derive from (campaign seed, the run's layouts and
+fault, episode index), so every sampled outcome changed; runs record their ``conditions``;
+the shipped requirements pin the deployed conditions (1000 steps, sampled moves), so the
+fixture flies at the 1000-step limit (it flew at 300) and the requirements' hash changed.
 """
 
 import json

@@ -103,14 +103,16 @@ def test_kind_8_a_policy_that_is_not_a_candidate_is_not_released(evidence):
                 root=evidence.parent)
 
 
-def test_kind_9_a_clearly_worse_candidate_fails_against_the_released_baseline(
+def test_kind_9_a_candidate_under_another_step_limit_is_refused_not_compared(
         project, tmp_path, mlp_policy):
-    # The same policy with a step limit too short to arrive: far fewer successes.
+    # The same policy with a step limit too short to arrive: far fewer successes, but the
+    # gate refuses the comparison itself, whichever way the step limit moved.
     root = tmp_path / "worse"
     run_campaign(write_project(root, mlp_policy, max_steps=4), out=root / "out")
     result = run_gate(root / "out", baseline_dir=project / "out", root=root)
     assert not result.passed
-    assert any("inferior" in r for r in result.regressions)
+    assert any("max_steps 4 vs 120" in r for r in result.regressions)
+    assert not result.baseline.comparisons
 
 
 def test_kind_10_a_baseline_run_the_candidate_lacks_fails_as_missing(project, tmp_path,

@@ -28,8 +28,15 @@ def run(size: int = 32, k: int = 32, shield: str = "mask", episodes: int = 2000,
     base = {"navigator": "policies/ppo-lstm-8", "suite": f"paper-{size}-{k}", "size": size,
             "n_obstacles": k, "shield": shield, "fault": "none", "deterministic": False,
             "episodes": episodes, "successes": episodes, "collisions": 0, "timeouts": 0,
-            "halted": 0, "solvable": episodes, "halted_unsolvable": 0}
+            "halted": 0, "solvable": episodes, "halted_unsolvable": 0,
+            "conditions": deployed_conditions(shield)}
     return base | extra
+
+
+def deployed_conditions(shield: str, **over) -> dict:
+    """The conditions the shipped requirements pin (1000 steps, sampled moves)."""
+    return {"max_steps": 1000, "moves": "sampled", "streams": "episode-v1", "fault": "none",
+            "shield": shield, "risk": ""} | over
 
 
 def judged(*runs: dict, shield: str = "mask", **sections) -> dict:
@@ -222,3 +229,11 @@ def test_a_run_without_a_count_or_with_a_fraction_for_one_is_no_evidence(reqs) -
         runs = [bad, *paper()[1:]]
         it = item(check_requirements(reqs, judged(*runs)), "REQ-001.1/policies/ppo-lstm-8/mask")
         assert it.verdict == "no-evidence" and "has no count 'collisions'" in it.sentence
+
+
+@pytest.mark.parametrize("over", [{"max_steps": 20000}, {"moves": "deterministic"}, None])
+def test_runs_under_other_conditions_than_the_deployed_ones_are_no_evidence(reqs, over):
+    conditions = None if over is None else deployed_conditions("mask", **over)
+    ev = check_requirements(reqs, judged(*paper(conditions=conditions)))
+    (found,) = [i for i in ev.items() if i.criterion == "REQ-001.1"]
+    assert found.verdict == "no-evidence" and "max_steps 1000, moves sampled" in found.sentence

@@ -24,7 +24,9 @@ def run(suite: str = "paper-32-32", shield: str = "mask+rta", episodes: int = 20
         **counts) -> dict:
     base = {"navigator": POLICY, "suite": suite, "shield": shield, "fault": "none",
             "episodes": episodes, "successes": episodes, "collisions": 0, "timeouts": 0,
-            "halted": 0, "solvable": episodes, "halted_unsolvable": 0}
+            "halted": 0, "solvable": episodes, "halted_unsolvable": 0,
+            "conditions": {"max_steps": 1000, "moves": "sampled", "streams": "episode-v1",
+                           "fault": "none", "shield": shield, "risk": ""}}
     return base | counts
 
 
