@@ -1,10 +1,12 @@
-"""Spread across training seeds of one configuration, on the default campaign's episodes.
+"""Spread across training seeds of one configuration, on the development stream.
 
-Each FOLDER (one seed's policy) runs the default campaign's paper configurations (as
-benchmarks/training_quality.py does: the campaign's seed, chunk and sampled moves, scored
-as navigator NAME), unshielded; then per column the mean, min, max and Student-t 95%
-interval of successes and collisions across the seeds, and which seed is best (most
-columns at or above the paper's best, then fewest collisions, then most successes).
+Each FOLDER (one seed's policy) runs the default campaign's paper configurations on its
+development stream (as benchmarks/training_quality.py does: the campaign's
+``development_seed``, chunk and sampled moves, scored as navigator NAME), unshielded; then
+per column the mean, min, max and Student-t 95% interval of successes and collisions across
+the seeds, and which seed is best (most columns at or above the paper's best, then fewest
+collisions, then most successes). Choosing on the release stream's episodes (``--stream
+release``) would make the winner's luck part of the evidence: do not ship from it.
 
     .venv/bin/python benchmarks/seed_spread.py --name policies/ppo-lstm-16 \
         runs/lstm16-s0 runs/lstm16-s1 runs/lstm16-s2 [--episodes 2000] [--json out.json]
@@ -23,6 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from training_quality import CAMPAIGN, campaign_rows, paper_best  # noqa: E402
 
 from assure.campaign.config import load_campaign  # noqa: E402
+from assure.campaign.streams import Stream, on_stream  # noqa: E402
 from assure.training.spread import column_spread  # noqa: E402
 from assure.training.spread import rank_key as seed_rank  # noqa: E402
 
@@ -45,9 +48,10 @@ def main() -> None:
     parser.add_argument("--name", required=True, help="the campaign navigator name to score as")
     parser.add_argument("--episodes", type=int, default=2000)
     parser.add_argument("--json", default=None)
+    parser.add_argument("--stream", choices=[s.value for s in Stream], default="development")
     args = parser.parse_args()
     torch.set_num_threads(1)
-    cfg = load_campaign(CAMPAIGN)
+    cfg = on_stream(load_campaign(CAMPAIGN), Stream(args.stream))
     per_seed = {str(f): campaign_rows(cfg, args.name, f, "off", args.episodes)
                 for f in args.folders}
     cols = [f"{r['size']}/{r['n_obstacles']}" for r in next(iter(per_seed.values()))]
@@ -66,6 +70,7 @@ def main() -> None:
     print(f"best seed: {best} (columns at/above paper best, fewest collisions, most successes)")
     if args.json:
         Path(args.json).write_text(json.dumps({"name": args.name, "episodes": args.episodes,
+                                               "stream": args.stream, "seed": cfg.seed,
                                                "seeds": per_seed, "spread": summary,
                                                "best": best}, indent=1), encoding="utf-8")
 

@@ -1,16 +1,18 @@
-"""Issue-13 quality of trained policies, on exactly the default campaign's episodes.
+"""Issue-13 quality of trained policies, on the default campaign's development stream.
 
 For each policy (``NAME=FOLDER``: evaluated as the campaign's navigator NAME, loaded from
 FOLDER) and shield mode, this builds the default campaign's work units (scenarios/
-campaign.yaml: seed, chunk, step limit, sampled moves) for the paper's eight
-configurations and the edge-case suite, and runs them in this process, so the figures are
-the ones `assure run-campaign` reports once FOLDER is copied to NAME. Beside them: fresh
+campaign.yaml: chunk, step limit, sampled moves) for the paper's eight configurations and
+the edge-case suite on the development stream (its ``development_seed``; ``--stream
+release`` for the evidence's episodes, which must not be used to choose), and runs them in
+this process, so the figures are the ones `assure run-campaign --stream development`
+reports once FOLDER is copied to NAME. Beside them: fresh
 cul-de-sacs with the drone starting inside (depth 3 to 9; seeds no suite uses), and the
 targets of issue 13 checked column by column.
 
     .venv/bin/python benchmarks/training_quality.py \
         --policy policies/ppo-lstm-16=runs/lstm16 [--policy ...] [--shields off,mask,mask+rta] \
-        [--episodes 2000] [--fresh 200] [--json out.json]
+        [--episodes 2000] [--fresh 200] [--stream development] [--json out.json]
 """
 
 from __future__ import annotations
@@ -27,12 +29,14 @@ import torch
 
 from assure.campaign.config import load_campaign
 from assure.campaign.plan import navigator_fields, paper_seed
-from assure.campaign.units import execute, file_source, random_source, split
+from assure.campaign.streams import Stream, on_stream
+from assure.campaign.units import execute, split
 from assure.data import paper_tables
 from assure.evaluation.build import build_navigator
 from assure.evaluation.metrics import summarize
 from assure.evaluation.runner import EvalResult, evaluate_layouts
 from assure.fileio import sha256_file
+from assure.results.layout_source import RandomLayouts, SuiteFile
 from assure.scenarios import generate_suite
 from assure.scenarios.registry import FAMILIES
 from assure.world.suite import save_suite
@@ -61,10 +65,10 @@ def campaign_rows(cfg, name: str, folder: Path, shield: str, episodes: int) -> l
     fields = {**navigator_fields(name, ROOT), "navigator_path": str(folder),
               "navigator_sha256": sha256_file(folder / "manifest.json")}
     base = {**fields, "shield": shield, "fault": "none", "deterministic": cfg.deterministic,
-            "max_steps": cfg.max_steps}
+            "max_steps": cfg.max_steps, "campaign_seed": cfg.seed}
     rows = []
     for size, k in cfg.paper.configurations:
-        src = random_source(size, k, paper_seed(cfg.seed, size, k), episodes)
+        src = RandomLayouts(size, k, paper_seed(cfg.seed, size, k), episodes)
         units = split({**base, "suite": f"paper-{size}-{k}", "source": src}, episodes, cfg.chunk)
         rows.append({"size": size, "n_obstacles": k, **summarize(run_units(units))})
     return rows
@@ -74,10 +78,11 @@ def edge_rows(cfg, name: str, folder: Path, shield: str, suite: Path) -> dict[st
     fields = {**navigator_fields(name, ROOT), "navigator_path": str(folder),
               "navigator_sha256": sha256_file(folder / "manifest.json")}
     layouts = generate_suite(EDGE)
-    src = file_source(str(suite), sha256_file(suite))
+    src = SuiteFile(str(suite), sha256_file(suite))
     units = split({**fields, "shield": shield, "fault": "none", "suite": "edge-cases",
                    "source": src, "deterministic": cfg.deterministic,
-                   "max_steps": cfg.max_steps}, len(layouts), cfg.chunk)
+                   "max_steps": cfg.max_steps, "campaign_seed": cfg.seed},
+                  len(layouts), cfg.chunk)
     result = run_units(units)
     return by_family(result, [lay.tags[0] for lay in layouts])
 
@@ -163,9 +168,10 @@ def main() -> None:
     parser.add_argument("--json", default=None)
     parser.add_argument("--check-fresh", action="store_true",
                         help="check the fresh cul-de-sacs against each training set")
+    parser.add_argument("--stream", choices=[s.value for s in Stream], default="development")
     args = parser.parse_args()
     torch.set_num_threads(1)
-    cfg = load_campaign(CAMPAIGN)
+    cfg = on_stream(load_campaign(CAMPAIGN), Stream(args.stream))
     out, t0 = [], time.time()
     with tempfile.TemporaryDirectory() as tmp:
         suite = save_suite(Path(tmp) / "edge-cases.json", generate_suite(EDGE))

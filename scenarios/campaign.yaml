@@ -2,7 +2,8 @@
 # Relative paths start from `root`, itself relative to this file (here: the project root).
 name: default
 root: ..
-seed: 0
+seed: 0                   # the release stream: its episodes are the evidence, flown once
+development_seed: 1000    # the development stream: seed ranking, tuning (--stream development)
 max_steps: 1000
 deterministic: false      # moves sampled, as ML-Agents does at inference
 chunk: 500                # episodes per work unit: the grain of resume and parallel work

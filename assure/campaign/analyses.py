@@ -36,12 +36,13 @@ def distinctness(ctx: CampaignContext, suites: list[PreparedSuite]) -> Found:
     specs = [root / p for p in names if (root / p).is_file()]
     notes = tuple(f"distinctness: no training-set spec at {p}; skipped"
                   for p in names if not (root / p).is_file())
-    if not specs:
-        return Found(None, notes)
     from assure.distinct import check_distinct
     from assure.safety import distinct_thresholds, load_requirements
 
     thresholds = distinct_thresholds(load_requirements(ctx.requirements_path))
+    streams = _streams_apart(ctx, thresholds)
+    if not specs:
+        return Found(streams, notes)
     limit = ctx.cfg.quick.distinct_train_limit if ctx.quick else None
     test: list = []
 
@@ -56,7 +57,41 @@ def distinctness(ctx: CampaignContext, suites: list[PreparedSuite]) -> Found:
     reports = {spec.relative_to(root).as_posix():
                ctx.cached("distinctness", [_sha(spec), *tested], lambda s=spec: one(s))
                for spec in specs}
-    return Found(reports, notes)
+    return Found({**reports, **(streams or {})}, notes)
+
+
+DEVELOPMENT_KEY = "development-stream"
+"""Key of the distinctness report of the development stream against the release stream."""
+
+
+def _streams_apart(ctx: CampaignContext, thresholds: Any) -> dict[str, Any] | None:
+    """On the release stream: its random layouts against the development stream's, one
+    configuration at a time (layouts of other sizes cannot repeat each other), as a test
+    set against a training set: what chose the candidate must not be its evidence."""
+    if not ctx.on_release_stream:
+        return None
+    inputs = [ctx.cfg.seed, ctx.cfg.development_seed, _evaluated_inputs(ctx),
+              repr(thresholds)]
+    found = ctx.cached("distinctness-streams", inputs, lambda: _stream_report(ctx, thresholds))
+    return None if found is None else {DEVELOPMENT_KEY: found}
+
+
+def _stream_report(ctx: CampaignContext, thresholds: Any) -> dict[str, Any] | None:
+    from assure.campaign.suites import random_batches
+    from assure.distinct import check_distinct
+
+    dev = ctx.cfg.model_copy(update={"seed": ctx.cfg.development_seed})
+    pairs = list(zip(random_batches(ctx.cfg, ctx.quick), random_batches(dev, ctx.quick),
+                     strict=True))
+    if not pairs:
+        return None
+    parts = {name: check_distinct(theirs, mine, thresholds).to_dict()
+             for (name, mine), (_, theirs) in pairs}
+    return {"passed": all(p["passed"] for p in parts.values()),
+            "verdict": "distinct" if all(p["passed"] for p in parts.values()) else "not distinct",
+            "train_source": f"development stream (seed {dev.seed})",
+            "n_test": sum(p["n_test"] for p in parts.values()),
+            "configurations": parts}
 
 
 def training_specs(ctx: CampaignContext) -> list[str]:

@@ -156,6 +156,10 @@ class CampaignConfig(Strict):
     root: str = "."
     """Folder that relative paths in this file start from, itself relative to the file."""
     seed: int = Field(0, ge=0, le=limits.MAX_SEED)
+    """The release stream's seed: its layouts and draws are the evidence, used once."""
+    development_seed: int = Field(1000, ge=0, le=limits.MAX_SEED)
+    """The development stream's seed: everything that chooses (seed ranking, curriculum
+    tuning, thresholds) runs on it (``assure run-campaign --stream development``)."""
     max_steps: int = Field(DEFAULT_MAX_STEPS, ge=1, le=limits.MAX_STEPS)
     deterministic: bool = False
     chunk: int = Field(500, ge=1, le=limits.MAX_EPISODES)
@@ -190,6 +194,10 @@ class CampaignConfig(Strict):
         for entry in self.navigators:
             unique([str(m) for m in entry.modes], f"navigator {entry.name!r}: shield")
         unique([s.name for s in self.suites], "suite name")
+        if abs(self.development_seed - self.seed) <= 1:  # the fault study flies at seed + 1
+            raise ValueError(f"development_seed {self.development_seed}: must differ from seed "
+                             f"{self.seed} by more than 1 (the fault study uses seed + 1), so "
+                             "the streams share no layouts")
         named = {n.name for n in self.navigators}
         _check_seeds(self.navigators)
         for name in self.faults.navigators if self.faults else []:

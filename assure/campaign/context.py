@@ -31,6 +31,12 @@ class CampaignContext:
     """A smoke run: the config's ``quick`` overrides apply."""
     candidates: tuple[Candidate, ...] = ()
     """The candidates judged, as declared (with their risk declarations), in config order."""
+    stream: dict[str, Any] | None = None
+    """The stream flown (assure.campaign.streams.stream_record); None: release."""
+
+    @property
+    def on_release_stream(self) -> bool:
+        return (self.stream or {}).get("name", "release") == "release"
 
     def cached(self, phase: str, inputs: Any, compute: Callable[[], Any]) -> Any:
         """``compute()``'s JSON value, stored under the phase, its inputs and the code.

@@ -20,6 +20,7 @@ from assure.campaign.plan import declared_candidates, plan_units, with_candidate
 from assure.campaign.preflight import preflight
 from assure.campaign.safety_case import write_safety_case
 from assure.campaign.store import ResultStore
+from assure.campaign.streams import Stream, on_stream, stream_record
 from assure.campaign.suites import prepare_suites
 from assure.campaign.training_logs import training_logs
 from assure.campaign.units import Unit, execute
@@ -61,11 +62,15 @@ def run_campaign(
     progress: Progress | None = None,
     candidates: list[str] | None = None,
     baseline: str | Path | None = None,
+    stream: Stream | str = Stream.RELEASE,
 ) -> CampaignOutcome:
     """Run (or resume) a campaign; ``candidates`` (``DIR[@SHIELD]``) replace the config's;
-    ``baseline``: the released model's evidence folder, for the report's release diff."""
+    ``baseline``: the released model's evidence folder, for the report's release diff;
+    ``stream``: release (the evidence) or development (for choosing: assure.campaign.streams)."""
     config_path = Path(config_path)
-    cfg = load_campaign(config_path)
+    stream = Stream(stream)
+    written = load_campaign(config_path)
+    cfg = on_stream(written, stream)
     root = (config_path.parent / cfg.root).resolve()
     declared = declared_candidates(cfg, candidates)
     cfg = with_candidates(cfg, root, declared)
@@ -81,7 +86,7 @@ def run_campaign(
                     "run); choose another --out or delete the folder"
                 )
             ctx = CampaignContext(cfg, config_path, root, out_dir, store, quick,
-                                  tuple(declared))
+                                  tuple(declared), stream_record(written, stream))
             return _run(ctx, backend, workers, progress, baseline)
         finally:
             store.close()
@@ -117,7 +122,7 @@ def _run(
         candidates=tuple(c.to_dict() for c in candidates), code_fingerprint=code_fingerprint(),
         sources=provenance.sources(ctx),
         comparisons=ctx.cfg.comparisons.model_dump(mode="json"),
-        equivalence=equivalence,
+        equivalence=equivalence, stream=ctx.stream,
     )
     typed.save(ctx.out_dir / "results.json")
     results = typed.to_dict()

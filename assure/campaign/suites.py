@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from assure.campaign.aggregate import Tags
+from assure.campaign.config import CampaignConfig
 from assure.campaign.context import CampaignContext
 from assure.campaign.plan import (
     PreparedSuite,
@@ -14,6 +15,7 @@ from assure.campaign.plan import (
     paper_seed,
     prepared_from_file,
 )
+from assure.world.batch import LayoutBatch
 from assure.world.layout import Layout
 from assure.world.sampling import sample_layouts
 from assure.world.suite import load_suite, save_suite
@@ -60,11 +62,20 @@ def _suite_layouts(generate: str | None, file: str | None, root: Path) -> list[L
 def evaluated_layouts(ctx: CampaignContext, suites: list[PreparedSuite]) -> list[Layout]:
     """Every layout the campaign tests on: the paper's configurations, the suites and the
     fault study's."""
-    configs, episodes = paper_configs(ctx.cfg, ctx.quick)
-    layouts = []
-    for size, k in configs:
-        batch = sample_layouts((size, size), k, episodes, paper_seed(ctx.cfg.seed, size, k))
-        layouts += batch.layouts()
-    for part in fault_layouts(ctx.cfg, ctx.quick):  # random ones; the suites come below
-        layouts += part.source.layouts()
-    return layouts + [lay for s in suites for lay in load_suite(s.path)]
+    return random_layouts(ctx.cfg, ctx.quick) + [lay for s in suites for lay in load_suite(s.path)]
+
+
+def random_layouts(cfg: CampaignConfig, quick: bool) -> list[Layout]:
+    """The random layouts of the campaign's stream (its ``seed``): the paper's
+    configurations and the fault study's random configurations."""
+    return [lay for _, batch in random_batches(cfg, quick) for lay in batch.layouts()]
+
+
+def random_batches(cfg: CampaignConfig, quick: bool) -> list[tuple[str, LayoutBatch]]:
+    """:func:`random_layouts` as one batch per configuration, named by its suite."""
+    configs, episodes = paper_configs(cfg, quick)
+    out = [(f"paper-{size}-{k}", sample_layouts((size, size), k, episodes,
+                                                paper_seed(cfg.seed, size, k)))
+           for size, k in configs]
+    return out + [(part.suite, part.source.batch())
+                  for part in fault_layouts(cfg, quick)]  # random ones only: no suites given

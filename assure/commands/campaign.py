@@ -7,6 +7,7 @@ import sys
 import time
 
 from assure.campaign.run import run_campaign
+from assure.campaign.streams import Stream
 from assure.report.text_tables import format_tables
 
 DEFAULT_CONFIG = "scenarios/campaign.yaml"
@@ -25,6 +26,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--baseline", default=None, metavar="DIR",
                    help="the released model's evidence folder: the report and summary.md "
                    "open with what changed since (as assure gate --baseline judges it)")
+    p.add_argument("--stream", choices=[s.value for s in Stream], default=Stream.RELEASE.value,
+                   help="release (the evidence, used once) or development (the config's "
+                   "development_seed: for ranking seeds and tuning; never release evidence; "
+                   "default output: the config's output + '-development')")
     p.set_defaults(run=run)
 
 
@@ -92,7 +97,7 @@ def run(args: argparse.Namespace) -> int:
     outcome = run_campaign(args.config, quick=args.quick, out=args.out,
                            backend=args.backend, workers=args.workers,
                            progress=progress_reporter(), candidates=args.candidate,
-                           baseline=args.baseline)
+                           baseline=args.baseline, stream=args.stream)
     print(format_tables(outcome.results["runs"]))
     for note in outcome.notes:
         print(f"note: {note}")

@@ -107,6 +107,7 @@ def run_gate(
 ) -> GateResult:
     """Judge one candidate of a campaign's evidence; with a baseline, also against it."""
     folder = EvidenceFolder.read(evidence_dir)
+    _check_release_stream(folder)
     cand = folder.candidate(candidate)
     base = EvidenceFolder.read(baseline_dir, "--baseline") if baseline_dir else None
     root = Path(root)
@@ -126,6 +127,17 @@ def run_gate(
     failed = [r.id for r in case.requirements if r.required and r.verdict == "fails"]
     missing = [r.id for r in case.requirements if r.required and r.verdict == "no-evidence"]
     return GateResult(cand.name, case, folder.evidence, failed, missing, forged, stale, versus)
+
+
+def _check_release_stream(folder: EvidenceFolder) -> None:
+    """Results of the development stream chose the candidate: they are never its evidence."""
+    from assure.errors import CheckFailed
+
+    stream = folder.results.stream or {}
+    if stream.get("name", "release") != "release":
+        raise CheckFailed(f"{folder.path}: results of the {stream.get('name')} stream (seed "
+                          f"{stream.get('seed')}) are for choosing, not release evidence; "
+                          "gate a campaign of the release stream")
 
 
 def _unsigned(policy: Path) -> list[str]:
