@@ -22,6 +22,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="the released candidate in --baseline (default: its only one)")
     g.add_argument("--junit", default=None, help="write JUnit XML here")
     g.add_argument("--root", default=".", help="project root the evidence inputs resolve from")
+    g.add_argument("--ledger", default=None, metavar="DIR",
+                   help="releases folder whose ledger.jsonl counts this release line's "
+                   "attempts: the m-th is judged at every level / m (Bonferroni) and recorded")
     g.set_defaults(run=run_gate_command)
     r = sub.add_parser("release", help="copy a candidate that passed the gate into releases/")
     r.add_argument("candidate", help="policy folder (POLICY or POLICY@SHIELD)")
@@ -37,10 +40,13 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run_gate_command(args: argparse.Namespace) -> int:
     check_file_target(args.junit, "--junit")  # before any work: never a late traceback
     result = run_gate(args.evidence, args.candidate, args.baseline, root=args.root,
-                      baseline_candidate=args.baseline_candidate)
+                      baseline_candidate=args.baseline_candidate, ledger=args.ledger)
     if args.junit:
         write_junit(args.junit, result.case, [gate_suite(result)])
     print(f"candidate {result.candidate}")
+    if args.ledger:
+        print(f"attempt      {result.attempt} of this release line in {args.ledger} (levels "
+              f"divided by {result.attempt}, Bonferroni)")
     for req in result.case.requirements:
         flag = "required" if req.required else "informational"
         print(f"{req.verdict:<12} {req.id} ({flag})")
@@ -51,8 +57,9 @@ def run_gate_command(args: argparse.Namespace) -> int:
     if result.baseline is not None:
         for comp in result.baseline.comparisons:
             print(f"baseline     {comp.sentence()}")
-        for line in result.baseline.failures[len(
-                [c for c in result.baseline.comparisons if not c.passes]):]:
+        verdict = result.baseline
+        for line in (verdict.unmatched + [r.sentence() for r in verdict.regressions]
+                     + verdict.missing_layout_runs):
             print(f"regression   {line}")
     print(f"gate: {'PASS' if result.passed else 'FAIL'}")
     return result.exit_code

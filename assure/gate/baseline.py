@@ -47,10 +47,12 @@ class BaselineVerdict:
 
 def compare_with_baseline(
     results: CampaignResults, candidate: Candidate, base: CampaignResults,
-    base_candidate: Candidate,
+    base_candidate: Candidate, alpha_divisor: int = 1,
 ) -> BaselineVerdict:
+    """``alpha_divisor``: the release ledger's attempt number (assure.gate.ledger): the
+    family's alpha is divided by it (Bonferroni over the attempts)."""
     spec = results.comparisons or {}
-    alpha = float(spec.get("alpha", 0.05))
+    alpha = float(spec.get("alpha", 0.05)) / alpha_divisor
     mine = deployed_runs(results, candidate)
     theirs = deployed_runs(base, base_candidate)
     pairs, regressions, missing, unmatched = [], [], [], []

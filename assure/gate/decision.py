@@ -11,7 +11,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from assure.errors import InputError
-from assure.fileio import input_path
+from assure.fileio import input_path, sha256_file
+from assure.gate import ledger as ledgers
 from assure.gate.baseline import BaselineVerdict, compare_with_baseline
 from assure.gate.integrity import forged_results, stale_inputs
 from assure.results.campaign_results import CampaignResults
@@ -41,6 +42,9 @@ class GateResult:
     """Inputs (or code) that changed since the evidence was made."""
     baseline: BaselineVerdict | None = None
     """The comparison with the released baseline, when one was given."""
+    attempt: int = 1
+    """Which attempt of its release line this is (the ledger's count; 1 without a ledger):
+    every level was divided by it (assure.gate.ledger)."""
 
     @property
     def regressions(self) -> list[str]:
@@ -103,9 +107,12 @@ class EvidenceFolder:
 def run_gate(
     evidence_dir: str | Path, candidate: str | None = None,
     baseline_dir: str | Path | None = None, root: str | Path = ".",
-    baseline_candidate: str | None = None,
+    baseline_candidate: str | None = None, ledger: str | Path | None = None,
 ) -> GateResult:
-    """Judge one candidate of a campaign's evidence; with a baseline, also against it."""
+    """Judge one candidate of a campaign's evidence; with a baseline, also against it.
+
+    ``ledger``: the releases folder whose ledger counts the release line's attempts; the
+    m-th attempt is judged at every level divided by m and recorded (assure.gate.ledger)."""
     folder = EvidenceFolder.read(evidence_dir)
     _check_release_stream(folder)
     cand = folder.candidate(candidate)
@@ -116,17 +123,33 @@ def run_gate(
     forged += _disagreements(folder.evidence, rederived) + _unsigned(root / cand.policy)
     stale = stale_inputs(folder.path, root, folder.results.inputs,
                          folder.evidence.code_fingerprint)
-    case = rederived.case(cand.name)
+    attempt = _attempt(folder, cand, base)
+    m = 1 if ledger is None else ledgers.attempt_number(Path(ledger), attempt)
+    case = (rederived if m == 1 else _rederive(folder, root, m)).case(cand.name)
     if case is None:  # judge_candidates makes a case for every candidate the results name
         raise InputError(f"{folder.path}: no case for candidate {cand.name} could be derived; "
                          "re-run the campaign")
     versus = None
     if base is not None:
         versus = compare_with_baseline(folder.results, cand, base.results,
-                                       base.candidate(baseline_candidate, "--baseline-candidate"))
+                                       base.candidate(baseline_candidate, "--baseline-candidate"),
+                                       alpha_divisor=m)
     failed = [r.id for r in case.requirements if r.required and r.verdict == "fails"]
     missing = [r.id for r in case.requirements if r.required and r.verdict == "no-evidence"]
-    return GateResult(cand.name, case, folder.evidence, failed, missing, forged, stale, versus)
+    result = GateResult(cand.name, case, folder.evidence, failed, missing, forged, stale, versus,
+                        m)
+    if ledger is not None:
+        alpha = float((folder.results.comparisons or {}).get("alpha", 0.05))
+        ledgers.record(Path(ledger), attempt, passed=result.passed, level=alpha / m)
+    return result
+
+
+def _attempt(folder: EvidenceFolder, cand: Candidate, base: EvidenceFolder | None
+             ) -> ledgers.Attempt:
+    """This gating as a ledger entry: its line is the baseline's results (or ``first``)."""
+    line = base.evidence.results_sha256 if base is not None else "first"
+    return ledgers.Attempt(line, cand.name, folder.evidence.results_sha256,
+                           sha256_file(folder.path / "evidence.json"))
 
 
 def _check_release_stream(folder: EvidenceFolder) -> None:
@@ -152,8 +175,9 @@ def _unsigned(policy: Path) -> list[str]:
     return []
 
 
-def _rederive(folder: EvidenceFolder, root: Path) -> CampaignEvidence:
-    """The evidence the results give with the recorded requirements, as the campaign did."""
+def _rederive(folder: EvidenceFolder, root: Path, attempt: int = 1) -> CampaignEvidence:
+    """The evidence the results give with the recorded requirements, as the campaign did
+    (``attempt`` > 1: every bound's 1 - confidence divided by it, for the ledger)."""
     sources = folder.results.sources or {}
     name = sources.get("requirements")
     if not name:
@@ -165,7 +189,8 @@ def _rederive(folder: EvidenceFolder, root: Path) -> CampaignEvidence:
                          "run the gate from the campaign's root (--root)")
     cands = [Candidate.from_dict(c) for c in folder.results.candidates]
     old = folder.evidence
-    return judge_candidates(load_requirements(path), folder.results.to_dict(), cands,
+    reqs = ledgers.corrected(load_requirements(path), attempt)
+    return judge_candidates(reqs, folder.results.to_dict(), cands,
                             old.results_sha256, old.code_fingerprint, created=old.primary.created)
 
 

@@ -33,7 +33,7 @@ def release(
         raise InputError(f"{policy}: no manifest.json; give a policy folder made by assure train")
     _verify(policy)
     gate = run_gate(evidence_dir, cand.name, baseline_dir, root=root,
-                    baseline_candidate=baseline_candidate)
+                    baseline_candidate=baseline_candidate, ledger=out_root)
     if not gate.passed:
         raise CheckFailed(f"release of {cand.name} refused: the gate failed ({_why(gate)})")
     digest = sha256_file(policy / "manifest.json")
@@ -74,6 +74,7 @@ def _release_manifest(policy: Path, folder: Path, gate: GateResult) -> dict[str,
         "code_fingerprint": gate.evidence.code_fingerprint,
         "code_version": case.code_version,
         "requirements": {r.id: r.verdict for r in case.requirements},
+        "attempt": gate.attempt,
         "baseline": None if gate.baseline is None else
         [c.to_dict() for c in gate.baseline.comparisons],
         "signed_by": _signer(policy),
