@@ -104,7 +104,8 @@ requirements:
   - id: REQ-003
     statement: >-
       The recommender as deployed, with its shield, shall reach the anomaly in at least 99.5%
-      of solvable layouts of each of the paper's configurations, shown at 95% confidence.
+      of solvable layouts of each of the paper's configurations, shown at 95% confidence for
+      the eight together (family-wise).
     rationale: >-
       A recommender that gives no move, or moves without progress, strands the drone
       (FFA-DM-1, FFA-DM-4); a shield or stuck monitor that intervenes too eagerly abandons a
@@ -117,8 +118,9 @@ requirements:
         kind: proportion
         description: >-
           Successes among solvable episodes behind the deployed shield, on each of the eight
-          paper configurations (each present by name): the one-sided 95% lower bound of the
-          success probability at least 99.5% (with no failure, 598 solvable episodes at least).
+          paper configurations (each present by name): the one-sided lower bound of the
+          success probability at least 99.5%, the eight at 95% together (Bonferroni: each at
+          99.375%; with no failure, 1013 solvable episodes at least).
         select: {suite: ["paper-*"], shield: [deployed], fault: [none]}
         events: successes
         trials: solvable
@@ -128,7 +130,7 @@ requirements:
         group_by: [navigator, suite]
         require_suites: [paper-32-32, paper-32-64, paper-32-128, paper-32-256,
                          paper-64-64, paper-64-128, paper-64-256, paper-64-512]
-        min_trials: 1000
+        min_trials: 1013
         min_lower: 0.995
 
   - id: REQ-004

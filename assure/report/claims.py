@@ -6,7 +6,7 @@ under the FFA's assumptions, and whether the required requirements support it.
 
 from __future__ import annotations
 
-from assure.safety.evidence import EvidenceSet
+from assure.safety.evidence import EvidenceSet, RequirementVerdict
 from assure.safety.ffa import Ffa
 
 
@@ -28,11 +28,29 @@ def _support(case: EvidenceSet) -> str:
     if not required:
         return "no requirement is required for release, so nothing supports the claim"
     if not failed and not missing:
-        return f"all {len(required)} required requirements hold, so the evidence supports it"
+        return (f"all {len(required)} required requirements hold, so the evidence supports "
+                f"it{_jointly(required)}")
     parts = ([f"{_ids(failed)} {'fails' if len(failed) == 1 else 'fail'}"] if failed else [])
     parts += ([f"{_ids(missing)} {'lacks' if len(missing) == 1 else 'lack'} evidence"]
               if missing else [])
     return f"the evidence does not support it: {' and '.join(parts)}"
+
+
+def _jointly(required: list[RequirementVerdict]) -> str:
+    """What the bounds claim together: each requirement's at its confidence family-wise,
+    all of them at least 1 - the sum of their error rates (Bonferroni's inequality)."""
+    alphas = []
+    for req in required:
+        levels = [i.details["family"]["confidence"] for i in req.items
+                  if i.bound is not None and isinstance((i.details or {}).get("family"), dict)]
+        if levels:
+            alphas.append(1.0 - min(levels))
+    if not alphas:
+        return ""
+    joint = max(0.0, 1.0 - sum(alphas))
+    return (f" (the confidence bounds of each requirement hold together at its stated "
+            f"confidence; those of all {len(alphas)} with bounds together at {joint:.0%} or "
+            "more, by Bonferroni's inequality)")
 
 
 def _ids(ids: list[str]) -> str:

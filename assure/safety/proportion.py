@@ -4,10 +4,22 @@ Contrary evidence (too many events, an observed rate beyond a limit) fails; too 
 evidence (too few runs or trials, a required suite without a run, a confidence bound on the
 wrong side of its limit) is ``no-evidence``: 1990 successes in 2000 do not show "at least
 99.5%", as the 95% lower bound is 99.15%.
+
+**Simultaneous claims.** A criterion split into groups (one per configuration, say) makes
+one claim per group; they are made at the criterion's confidence *family-wise*
+(Bonferroni): with m groups each bound is taken at ``1 - (1 - confidence) / m``, so all m
+hold together with probability at least ``confidence``.
+
+**Designed suites.** Only random layouts (paper configurations, the fault study's random
+configurations: runs with a grid ``size``) are draws from a population, so only their
+trials carry a bound. A suite (edge cases, counterexamples) is a designed set: its runs are
+reported as counts ("15 of 15 layouts without a collision"), no population bound, and a
+limit on a rate is compared with its observed rate.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 from assure.safety.criteria import (
@@ -43,8 +55,11 @@ def check_proportion(
         return [_item(req, crit, (), "no-evidence", _nothing_selected(crit, results),
                       inputs=dict(inputs))]
     every = [r for name in ("runs", "faults") for r in (results.get(name) or [])]
-    found = {key: _check_group(req, crit, key, members, item_inputs(members, inputs, every))
-             for key, members in groups(crit, runs).items()}
+    grouped = groups(crit, runs)
+    family = max(len(grouped), len(crit.require_suites) if "suite" in crit.group_by else 1)
+    found = {key: _check_group(req, crit, key, members, item_inputs(members, inputs, every),
+                               family)
+             for key, members in grouped.items()}
     found |= _absent_suites(req, crit, runs, dict(inputs))
     return [found[key] for key in sorted(found)]
 
@@ -86,8 +101,19 @@ def _absent_suites(req: Requirement, crit: Proportion, runs: list[dict[str, Any]
     return out
 
 
+def claim_level(crit: Proportion, family: int) -> float:
+    """The confidence of each of ``family`` simultaneous claims (Bonferroni)."""
+    return 1.0 - (1.0 - crit.confidence) / max(family, 1)
+
+
+def designed(run: dict[str, Any]) -> bool:
+    """A run of a designed suite (no grid size: not random layouts of a configuration)."""
+    return run.get("size") is None
+
+
 def _check_group(req: Requirement, crit: Proportion, key: tuple[str, ...],
-                 runs: list[dict[str, Any]], inputs: dict[str, str]) -> EvidenceItem:
+                 runs: list[dict[str, Any]], inputs: dict[str, str], family: int = 1
+                 ) -> EvidenceItem:
     gap = _suite_gap(crit, runs)
     if gap:
         return _item(req, crit, key, "no-evidence", gap, inputs=inputs)
@@ -100,14 +126,19 @@ def _check_group(req: Requirement, crit: Proportion, key: tuple[str, ...],
             return _item(req, crit, key, "no-evidence", why, inputs=inputs)
         per_run.append((events, trials))
     k, n = sum(e for e, _ in per_run), sum(t for _, t in per_run)
+    level = claim_level(crit, family)
     details = {"group": dict(zip(crit.group_by, key, strict=True)), "events": k, "trials": n,
-               "confidence": crit.confidence, "runs": [_run_detail(r, e, t)
-                                                       for r, (e, t) in zip(runs, per_run,
-                                                                            strict=True)]}
+               "confidence": level, "family": {"claims": family, "confidence": crit.confidence,
+                                               "method": "bonferroni"},
+               "runs": [_run_detail(r, e, t) for r, (e, t) in zip(runs, per_run, strict=True)]}
     if n <= 0 or any(t < 0 or e < 0 or e > t for e, t in per_run):
         why = f"no {crit.trial_label}" if n == 0 else f"counts inconsistent ({k} of {n})"
         return _item(req, crit, key, "no-evidence", why, details=details, inputs=inputs)
-    return _judge(req, crit, key, k, n, per_run, details, inputs)
+    kinds = [designed(r) for r in runs]
+    drawn = [(e, t) for (e, t), d in zip(per_run, kinds, strict=True) if not d]
+    suites = sorted({run_key(r, "suite") for r, d in zip(runs, kinds, strict=True) if d})
+    return _judge(req, crit, key, _Tally(k, n, per_run, drawn, suites, level, family), details,
+                  inputs)
 
 
 def _suite_gap(crit: Proportion, runs: list[dict[str, Any]]) -> str:
@@ -130,15 +161,42 @@ def _run_detail(run: dict[str, Any], events: int, trials: int) -> dict[str, Any]
             "trials": trials}
 
 
-def _judge(req: Requirement, crit: Proportion, key: tuple[str, ...], k: int, n: int,
-           per_run: list[tuple[int, int]], details: dict, inputs: dict) -> EvidenceItem:
-    upper = crit.upper_side
+@dataclass(frozen=True)
+class _Tally:
+    """A group's counts: all of them, the random layouts' part and the designed suites."""
+
+    k: int
+    n: int
+    per_run: list[tuple[int, int]]
+    drawn: list[tuple[int, int]]
+    """(events, trials) of the runs on random layouts: the only ones a bound rests on."""
+    suites: list[str]
+    """Names of the designed suites in the group."""
+    level: float
+    """Confidence of this claim (the criterion's, made family-wise)."""
+    family: int
+
+    @property
+    def k_drawn(self) -> int:
+        return sum(e for e, _ in self.drawn)
+
+    @property
+    def n_drawn(self) -> int:
+        return sum(t for _, t in self.drawn)
+
+
+def _judge(req: Requirement, crit: Proportion, key: tuple[str, ...], tally: _Tally,
+           details: dict, inputs: dict) -> EvidenceItem:
+    upper, k, n = crit.upper_side, tally.k, tally.n
     rate = k / n
-    bound = upper_bound(k, n, crit.confidence) if upper else lower_bound(k, n, crit.confidence)
+    bound = None
+    if tally.n_drawn > 0:
+        kd, nd = tally.k_drawn, tally.n_drawn
+        bound = upper_bound(kd, nd, tally.level) if upper else lower_bound(kd, nd, tally.level)
     contrary = _contrary(crit, k, rate)
-    short = _short(crit, len(per_run), n, min(t for _, t in per_run), bound)
+    short = _short(crit, tally, bound)
     verdict: Verdict = "fails" if contrary else ("no-evidence" if short else "holds")
-    sentence = _sentence(crit, k, n, rate, bound, upper)
+    sentence = _sentence(crit, tally, rate, bound, upper)
     if contrary or short:
         sentence += f"; {contrary or short}"
     return _item(req, crit, key, verdict, sentence, measured=rate, bound=bound,
@@ -158,15 +216,21 @@ def _contrary(crit: Proportion, k: int, rate: float) -> str:
     return ""
 
 
-def _short(crit: Proportion, n_runs: int, n: int, fewest: int, bound: float) -> str:
+def _short(crit: Proportion, tally: _Tally, bound: float | None) -> str:
     """Why the evidence is not yet enough ('' when it is)."""
-    level = f"{crit.confidence:.0%}"
+    level = _level(tally.level)
+    n_runs, n, fewest = len(tally.per_run), tally.n, min(t for _, t in tally.per_run)
     if n_runs < crit.min_runs:
         return f"only {n_runs} run(s), {crit.min_runs} needed"
     if fewest < crit.min_trials_per_run:
         return f"a run has only {fewest:,} {crit.trial_label}, {crit.min_trials_per_run:,} needed"
     if n < (crit.min_trials or 0):
         return f"only {n:,} {crit.trial_label}, {crit.min_trials:,} needed"
+    if bound is None:  # designed suites only: counts, judged by _contrary; no bound to show
+        if crit.max_upper is not None or crit.min_lower is not None:
+            return ("its limit is on a confidence bound, which only random layouts give; "
+                    "designed suites give counts only: show it on random layouts")
+        return ""
     if crit.max_upper is not None and bound > crit.max_upper:
         return (f"its {level} upper bound {format_probability(bound)} is over the limit "
                 f"{crit.max_upper:g}: not shown to be under it")
@@ -176,13 +240,33 @@ def _short(crit: Proportion, n_runs: int, n: int, fewest: int, bound: float) -> 
     return ""
 
 
-def _sentence(crit: Proportion, k: int, n: int, rate: float, bound: float, upper: bool) -> str:
-    level = f"{crit.confidence:.0%}"
-    if upper:
-        head = f"{k:,} {crit.event_label} in {n:,} {crit.trial_label}"
-        return f"{head}: {crit.subject} under {format_probability(bound)} at {level}"
-    head = f"{k:,} {crit.event_label} in {n:,} {crit.trial_label} ({rate:.2%})"
-    return f"{head}: {crit.subject} over {bound:.2%} at {level}"
+def _level(level: float) -> str:
+    """``95%``, ``99.375%``: a percentage without trailing zeros."""
+    return f"{level * 100:.4f}".rstrip("0").rstrip(".") + "%"
+
+
+def _sentence(crit: Proportion, tally: _Tally, rate: float, bound: float | None,
+              upper: bool) -> str:
+    parts = []
+    if bound is not None:
+        kd, nd = tally.k_drawn, tally.n_drawn
+        where = " of random layouts" if tally.suites else ""
+        head = f"{kd:,} {crit.event_label} in {nd:,} {crit.trial_label}{where}"
+        if not upper:
+            head += f" ({kd / nd:.2%})"
+        claim = (f"under {format_probability(bound)}" if upper else f"over {bound:.2%}")
+        family = ""
+        if tally.family > 1:
+            family = (f" family-wise over {tally.family} claims (each at {_level(tally.level)}, "
+                      "Bonferroni)")
+        level = f"{crit.confidence:.0%}" if tally.family > 1 else _level(tally.level)
+        parts.append(f"{head}: {crit.subject} {claim} at {level}{family}")
+    if tally.suites:
+        kd, nd = tally.k - tally.k_drawn, tally.n - tally.n_drawn
+        parts.append(f"{kd:,} {crit.event_label} in {nd:,} {crit.trial_label} of designed "
+                     f"suite(s) {', '.join(tally.suites)} (counts of a designed set, no "
+                     "population bound)")
+    return "; ".join(parts)
 
 
 def _threshold(crit: Proportion) -> float | int | None:

@@ -29,7 +29,27 @@ def _proportion(crit: Proportion) -> list[str]:
                    "fewest that show it")
     if crit.min_runs < 1:
         out.append("min_runs 0 lets it hold on zero runs; fix: give at least 1")
-    return out + _limits(crit)
+    return out + _limits(crit) + _too_few(crit)
+
+
+def trials_for_bound(crit: Proportion) -> int | None:
+    """The fewest trials whose bound, with no event against it, meets the criterion's limit
+    at each claim's level (family-wise over its required suites when grouped by suite)."""
+    family = len(crit.require_suites) if "suite" in crit.group_by and crit.require_suites else 1
+    tail = (1.0 - crit.confidence) / family
+    if crit.max_upper is not None and crit.max_upper < 1:
+        return math.ceil(math.log(tail) / math.log1p(-crit.max_upper))
+    if crit.min_lower is not None and crit.min_lower > 0:
+        return math.ceil(math.log(tail) / math.log(crit.min_lower))
+    return None
+
+
+def _too_few(crit: Proportion) -> list[str]:
+    need = trials_for_bound(crit)
+    if need is None or crit.min_trials is None or crit.min_trials >= need:
+        return []
+    return [f"min_trials {crit.min_trials} cannot give the bound it claims: even a perfect "
+            f"record needs {need:,} {crit.trial_label}; fix: min_trials {need} or more"]
 
 
 def _limits(crit: Proportion) -> list[str]:

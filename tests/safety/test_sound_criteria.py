@@ -22,7 +22,8 @@ POLICY = "policies/ppo-lstm-8"
 
 def run(suite: str = "paper-32-32", shield: str = "mask+rta", episodes: int = 2000,
         **counts) -> dict:
-    base = {"navigator": POLICY, "suite": suite, "shield": shield, "fault": "none",
+    size = int(suite.split("-")[1]) if suite.startswith("paper-") else None  # random layouts
+    base = {"navigator": POLICY, "suite": suite, "size": size, "shield": shield, "fault": "none",
             "episodes": episodes, "successes": episodes, "collisions": 0, "timeouts": 0,
             "halted": 0, "solvable": episodes, "halted_unsolvable": 0,
             "conditions": {"max_steps": 1000, "moves": "sampled", "streams": "episode-v1",
@@ -56,7 +57,9 @@ def test_1990_of_2000_does_not_show_at_least_995_per_mille(reqs) -> None:
     got = items(ev, "REQ-003.1")
     assert len(got) == 8 and {v for v, _ in got.values()} == {"no-evidence"}
     sentence = got[f"REQ-003.1/{POLICY}/paper-32-32"][1]
-    assert "lower bound 99.15% is under the limit 99.50%" in sentence
+    # Eight claims made together at 95%: each bound at 99.375% (Bonferroni), not at 95%.
+    assert "at 95% family-wise over 8 claims (each at 99.375%, Bonferroni)" in sentence
+    assert f"its 99.375% lower bound {lower_bound(1990, 2000, 0.99375):.2%}" in sentence
     assert ev.get("REQ-003").verdict != "holds"
     perfect = check_requirements(reqs, judged(*paper()))
     assert perfect.get("REQ-003").verdict == "holds"
@@ -169,7 +172,9 @@ def test_a_real_campaign_judged_per_candidate(reqs, policy, shield) -> None:
     mine = {k: [r for r in results[k] if r["navigator"] == policy] for k in ("runs", "faults")}
     ev = check_requirements(reqs, results | mine | {"candidate": {"policy": policy,
                                                                    "shield": shield}})
+    # A designed suite is reported as counts: no "collision probability under 17.1%".
     assert items(ev, "REQ-001.2") == {f"REQ-001.2/{policy}/{shield}/edges": (
-        "holds", "0 collisions in 16 episodes: collision probability under 17.1% at 95%")}
+        "holds", "0 collisions in 16 episodes of designed suite(s) edges (counts of a designed "
+        "set, no population bound)")}
     assert list(items(ev, "REQ-001.1")) == [f"REQ-001.1/{policy}/{shield}"]
     assert ev.get("REQ-001").verdict == "no-evidence"  # two of the eight paper configurations

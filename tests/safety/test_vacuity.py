@@ -68,6 +68,11 @@ VACUOUS = {
     "events are the trials": ("events: solvable\n        trials: solvable\n"
                               "        min_trials: 100\n        min_lower: 0.9",
                               "rate is always 1"),
+    # 0 in 30 bounds a rate only at 9.5% (95%): a 5% claim needs 59 trials at least.
+    "too few trials for its bound": ("events: collisions\n        trials: episodes\n"
+                                     "        min_trials: 30\n        max_upper: 0.05",
+                                     "min_trials 30 cannot give the bound it claims: even a "
+                                     "perfect record needs 59 episodes"),
 }
 
 VALUES = {
