@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 from assure.gate import run_gate
 from assure.gate.junit import gate_suite, write_junit
@@ -20,7 +21,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     g.add_argument("--baseline", default=None, help="evidence folder of the released model")
     g.add_argument("--baseline-candidate", default=None, metavar="POLICY[@SHIELD]",
                    help="the released candidate in --baseline (default: its only one)")
-    g.add_argument("--junit", default=None, help="write JUnit XML here")
+    g.add_argument("--junit", default=None, metavar="FILE",
+                   help="write JUnit XML to this file (never one of the evidence's files)")
     g.add_argument("--root", default=".", help="project root the evidence inputs resolve from")
     g.set_defaults(run=run_gate_command)
     r = sub.add_parser("release", help="copy a candidate that passed the gate into releases/")
@@ -34,8 +36,15 @@ def register(sub: argparse._SubParsersAction) -> None:
     r.set_defaults(run=run_release)
 
 
+def evidence_inputs(*folders: str | None) -> list[Path]:
+    """The files the gate reads in evidence folders (an output may be none of them)."""
+    return [Path(f) / name for f in folders if f for name in ("evidence.json", "results.json")]
+
+
 def run_gate_command(args: argparse.Namespace) -> int:
-    check_file_target(args.junit, "--junit")  # before any work: never a late traceback
+    # Before any work (never a late traceback), and never over the evidence it judges.
+    check_file_target(args.junit, "--junit", inputs=evidence_inputs(args.evidence,
+                                                                    args.baseline))
     result = run_gate(args.evidence, args.candidate, args.baseline, root=args.root,
                       baseline_candidate=args.baseline_candidate)
     if args.junit:
@@ -59,7 +68,8 @@ def run_gate_command(args: argparse.Namespace) -> int:
 
 
 def run_release(args: argparse.Namespace) -> int:
-    check_dir_target(args.out, "--out")
+    check_dir_target(args.out, "--out", inputs=[args.candidate.partition("@")[0],
+                                                *evidence_inputs(args.evidence, args.baseline)])
     target = release(args.candidate, args.evidence, args.out, root=args.root,
                      baseline_dir=args.baseline, baseline_candidate=args.baseline_candidate)
     print(f"released {args.candidate} to {target}")
