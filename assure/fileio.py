@@ -19,6 +19,8 @@ def _umask() -> int:
 
 _MODE = 0o666 & ~_umask()
 """Mode of written files: what open() would give (mkstemp's own is 0600)."""
+DIR_MODE = 0o777 & ~_umask()
+"""Mode of folders made through mkdtemp (its own is 0700): what mkdir would give."""
 
 
 def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import tempfile
 from datetime import UTC, datetime
@@ -9,7 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from assure.errors import CheckFailed, InputError
-from assure.fileio import atomic_write_json, sha256_file
+from assure.fileio import DIR_MODE, atomic_write_json, sha256_file
 from assure.gate.decision import EvidenceFolder, GateResult, run_gate
 
 
@@ -26,8 +27,8 @@ def release(
     folder = EvidenceFolder.read(evidence_dir)
     try:
         cand = folder.candidate(candidate, "release")
-    except InputError as exc:
-        raise CheckFailed(f"release of {candidate} refused: {exc}") from None
+    except InputError as exc:  # bad input (exit 2), as in the gate: nothing was judged
+        raise InputError(f"release of {candidate} refused: {exc}") from None
     policy = Path(root) / cand.policy
     if not (policy / "manifest.json").is_file():
         raise InputError(f"{policy}: no manifest.json; give a policy folder made by assure train")
@@ -94,6 +95,7 @@ def _signer(policy: Path) -> str | None:
 def _copy_atomically(src: Path, target: Path, manifest: dict[str, Any]) -> None:
     target.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}."))
+    os.chmod(tmp, DIR_MODE)  # it becomes the release folder: the umask's mode, not 0700
     try:
         for path in sorted(src.iterdir()):
             if path.is_file():
