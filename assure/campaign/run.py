@@ -78,7 +78,7 @@ def run_campaign(
             if not store.check_config(_fingerprint(cfg, quick)):
                 raise InputError(
                     f"--out {out_dir}: holds results of another campaign (or of a --quick "
-                    "run); choose another --out or delete the folder"
+                    "run), which stay valid and resumable: choose another --out"
                 )
             ctx = CampaignContext(cfg, config_path, root, out_dir, store, quick,
                                   tuple(declared))

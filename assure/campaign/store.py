@@ -16,6 +16,7 @@ import numpy as np
 
 from assure.campaign.lock import StoreLock
 from assure.errors import InputError
+from assure.inputs import parse_json
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS units (
@@ -57,7 +58,7 @@ class ResultStore:
     def get_meta(self, key: str) -> object | None:
         """A stored phase result (JSON), or None."""
         row = self._db.execute("SELECT value FROM meta WHERE key=?", (key,)).fetchone()
-        return None if row is None else json.loads(row[0])
+        return None if row is None else parse_json(row[0], f"{self.path}: meta {key}")
 
     def put_meta(self, key: str, value: object) -> None:
         with self._db:
@@ -79,8 +80,14 @@ class ResultStore:
         row = self._db.execute("SELECT columns FROM units WHERE key=?", (key,)).fetchone()
         if row is None:
             raise KeyError(key)
+        # Read back as untrusted input: the store is a file anyone with --out can edit.
+        columns = parse_json(row[0], f"{self.path}: unit {key[:12]}")
+        if not isinstance(columns, dict) or not all(isinstance(v, list)
+                                                    for v in columns.values()):
+            raise InputError(f"{self.path}: unit {key[:12]} is not columns of episodes; the "
+                             "store was edited: run the campaign with a new --out")
         return {k: np.asarray(v, dtype=object if k in _TEXT else None)
-                for k, v in json.loads(row[0]).items()}
+                for k, v in columns.items()}
 
 
 _TEXT = {"layout", "outcome"}
@@ -99,6 +106,20 @@ def _open(path: Path) -> sqlite3.Connection:
         db.execute("SELECT key, value FROM meta LIMIT 1").fetchall()
     except sqlite3.DatabaseError as exc:
         db.close()
-        raise InputError(f"{path}: not a campaign store ({exc}); delete it or choose "
-                         "another --out") from None
+        raise _open_error(path, exc) from None
     return db
+
+
+_NOT_A_STORE = (11, 26)
+"""SQLITE_CORRUPT, SQLITE_NOTADB: the file is not (or no longer) a database."""
+
+
+def _open_error(path: Path, exc: sqlite3.DatabaseError) -> InputError:
+    """A refusal that never advises deleting what may be a valid, resumable store."""
+    code = getattr(exc, "sqlite_errorcode", None)
+    if code in _NOT_A_STORE or "not a database" in str(exc):
+        return InputError(f"{path}: not a campaign store ({exc}); choose another --out, or "
+                          "move the file away if it is not yours to keep")
+    return InputError(f"{path}: cannot open the campaign store ({exc}); it may be valid and "
+                      "resumable: fix the cause (disk space, permissions, the disk) and run "
+                      "again")
