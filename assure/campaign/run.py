@@ -75,7 +75,7 @@ def run_campaign(
     declared = declared_candidates(cfg, candidates)
     cfg = with_candidates(cfg, root, declared)
     out_dir = Path(out) if out is not None else root / cfg.output
-    preflight(cfg, root, out_dir, backend, workers)
+    preflight(cfg, root, out_dir, backend, workers, config_path)
     # A run refused after this point (a bad suite file, say) removes what it created.
     with _guard(out_dir):
         store = ResultStore(out_dir / "campaign.sqlite")
@@ -83,7 +83,7 @@ def run_campaign(
             if not store.check_config(_fingerprint(cfg, quick)):
                 raise InputError(
                     f"--out {out_dir}: holds results of another campaign (or of a --quick "
-                    "run); choose another --out or delete the folder"
+                    "run), which stay valid and resumable: choose another --out"
                 )
             ctx = CampaignContext(cfg, config_path, root, out_dir, store, quick,
                                   tuple(declared), stream_record(written, stream))

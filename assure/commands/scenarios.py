@@ -28,14 +28,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     inner = p.add_subparsers(dest="scenarios_command", required=True, metavar="ACTION")
     gen = inner.add_parser("generate", help="write the layouts a suite YAML defines")
     gen.add_argument("--suite", required=True, help="suite YAML, e.g. scenarios/edge-cases.yaml")
-    gen.add_argument("--out", required=True, help="layout suite to write (.json or .jsonl)")
+    gen.add_argument("--out", required=True, help="layout suite to write (.json or .jsonl; "
+                     "never the suite YAML)")
     gen.set_defaults(run=run_generate)
     cov = inner.add_parser("coverage", help="situation coverage of a layout suite")
     cov.add_argument("file", help="a layout suite (JSON or JSON Lines)")
     cov.add_argument("--suite", default=None, help="suite YAML declaring the bins (default bins)")
     cov.add_argument("--json", action="store_true", help="print one JSON object")
     cov.add_argument("--fill-gaps", default=None, metavar="OUT",
-                     help="also write the suite plus layouts aimed at uncovered bins to OUT")
+                     help="also write the suite plus layouts aimed at uncovered bins to OUT "
+                     "(a new file: never the suite measured)")
     cov.add_argument("--seed", type=int, default=0, help="seed of --fill-gaps")
     cov.set_defaults(run=run_coverage)
     _register_falsify(sub)
@@ -70,7 +72,7 @@ def _register_falsify(sub: argparse._SubParsersAction) -> None:
 def run_generate(args: argparse.Namespace) -> int:
     from assure.scenarios import generate_suite
 
-    check_file_target(args.out, "--out")
+    check_file_target(args.out, "--out", inputs=[args.suite])
     layouts = generate_suite(args.suite)
     path = save_suite(args.out, layouts)
     families = sorted({lay.tags[0] for lay in layouts if lay.tags})
@@ -81,7 +83,7 @@ def run_generate(args: argparse.Namespace) -> int:
 def run_coverage(args: argparse.Namespace) -> int:
     from assure.scenarios import coverage_report, fill_gaps
 
-    check_file_target(args.fill_gaps, "--fill-gaps")
+    check_file_target(args.fill_gaps, "--fill-gaps", inputs=[args.file, args.suite])
     limits.check_seed(args.seed)
     layouts = load_suite(args.file)
     report = coverage_report(layouts, args.suite)
@@ -176,8 +178,8 @@ def _check_falsify_args(args: argparse.Namespace) -> None:
     if args.budget is not None:  # an optional wall-clock guard (the budget is episodes)
         limits.check_positive(args.budget, "--budget", limits.MAX_BUDGET_S)
     limits.check_seed(args.seed)
-    check_file_target(args.out, "--out")
-    check_file_target(args.summary, "--summary")
+    check_file_target(args.out, "--out", inputs=[args.navigator])
+    check_file_target(args.summary, "--summary", inputs=[args.navigator])
     check_dir_target(args.pictures, "--pictures")
     paths = [Path(p).absolute() for p in (args.out, args.summary) if p]
     if len(set(paths)) != len(paths):

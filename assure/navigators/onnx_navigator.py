@@ -10,14 +10,13 @@ Runs batched like the torch path, one thread (the policies are tiny).
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from assure.errors import InputError, IntegrityError
-from assure.inputs import read_bytes
+from assure.inputs import parse_json, read_bytes
 from assure.navigators import onnx_format as fmt
 from assure.navigators.base import Navigator
 from assure.world.gridbatch import View
@@ -25,6 +24,13 @@ from assure.world.gridbatch import View
 OBSERVATION_SHAPE = [6]
 ACTIONS = ["N", "E", "S", "W"]
 STANDARD_DOMAINS = ("", "ai.onnx")
+SIZED_BY_DATA = frozenset({"Range", "Tile", "Resize", "Upsample", "Pad", "OneHot",
+                           "CenterCropPad", "Col2Im"})
+"""Operators whose output size is a value the graph computes: refused (none is needed)."""
+SIZED_BY_SHAPE = frozenset({"ConstantOfShape", "Expand"})
+"""Operators whose output size is a shape tensor: allowed with a constant, bounded shape."""
+MAX_ONNX_ELEMENTS = 1 << 24
+"""Most elements one such operator may allocate (64 MiB of float32)."""
 
 
 class OnnxNavigator(Navigator):
@@ -39,6 +45,14 @@ class OnnxNavigator(Navigator):
         self.sha256 = sha256
         memory = metadata["assure.memory"]
         self.hidden = int(memory["hidden_size"]) if memory.get("kind") == "lstm" else 0
+        import onnxruntime
+
+        self.run_options = onnxruntime.RunOptions()
+
+    def cancel(self) -> None:
+        """Stop the graph running now (the time bound of assure.navigators.bound): a
+        graph runs in C, out of reach of Python's signals."""
+        self.run_options.terminate = True
 
     def initial_state(self, n: int, view: View) -> Any:
         if not self.hidden:
@@ -57,10 +71,11 @@ class OnnxNavigator(Navigator):
     def distribution(self, view: View, state: Any) -> tuple[np.ndarray, Any]:
         feed = {fmt.OBS: np.ascontiguousarray(view.obs, dtype=np.float32)}
         if not self.hidden:
-            (probs,) = self.session.run([fmt.PROBS], feed)
+            (probs,) = self.session.run([fmt.PROBS], feed, self.run_options)
             return probs.astype(np.float64), state
         feed[fmt.H], feed[fmt.C] = state
-        probs, h, c = self.session.run([fmt.PROBS, fmt.H_OUT, fmt.C_OUT], feed)
+        probs, h, c = self.session.run([fmt.PROBS, fmt.H_OUT, fmt.C_OUT], feed,
+                                       self.run_options)
         return probs.astype(np.float64), (h, c)
 
 
@@ -96,6 +111,7 @@ def _modules(path: Path) -> tuple[Any, Any]:
     except ImportError:
         raise InputError(f"--navigator {path}: onnx and onnxruntime are not installed; "
                          f"{fmt.INSTALL}") from None
+    onnxruntime.set_default_logger_severity(3)  # its C warnings would break the one line
     return onnx, onnxruntime
 
 
@@ -114,9 +130,9 @@ def read_metadata(model: Any, path: Path) -> dict[str, Any]:
         raise IntegrityError(f"{path}: metadata lacks {', '.join(missing)}; not an assure "
                              f"export, so nothing says it fits the Grid-World: {fix}")
     try:
-        meta = {k: json.loads(props[k]) for k in fmt.KEYS}
-    except ValueError:
-        raise IntegrityError(f"{path}: metadata values are not JSON; {fix}") from None
+        meta = {k: parse_json(props[k], f"{path}: metadata {k}") for k in fmt.KEYS}
+    except InputError as exc:
+        raise IntegrityError(f"{exc}; {fix}") from None
     if meta["assure.format"] != fmt.FORMAT:
         raise IntegrityError(f"{path}: metadata format {meta['assure.format']!r} unknown; "
                              f"expected {fmt.FORMAT}: {fix}")
@@ -136,20 +152,71 @@ def read_metadata(model: Any, path: Path) -> dict[str, Any]:
     return meta
 
 
+def _graphs(graph: Any) -> Any:
+    """``graph`` and every graph nested in it (the branches of ``If``, the bodies of
+    ``Loop`` and ``Scan``, at any depth): a check of the top level alone is passed by
+    hiding the node one level down."""
+    from onnx import AttributeProto
+
+    stack = [graph]
+    while stack:
+        current = stack.pop()
+        yield current
+        for node in current.node:
+            for attr in node.attribute:
+                if attr.type == AttributeProto.GRAPH:
+                    stack.append(attr.g)
+                elif attr.type == AttributeProto.GRAPHS:
+                    stack.extend(attr.graphs)
+
+
 def _check_self_contained(model: Any, path: Path) -> None:
-    """Weights inside the file, standard operators only."""
+    """Weights inside the file, standard operators only, in every graph and subgraph."""
     from onnx import TensorProto
 
-    for tensor in model.graph.initializer:
-        if tensor.data_location == TensorProto.EXTERNAL:
+    for graph in _graphs(model.graph):
+        _check_graph_contained(graph, path, TensorProto.EXTERNAL)
+
+
+def _check_graph_contained(graph: Any, path: Path, external: int) -> None:
+    tensors = [*graph.initializer, *(a.t for n in graph.node for a in n.attribute
+                                     if a.HasField("t"))]
+    for tensor in tensors:
+        if tensor.data_location == external:
             raise IntegrityError(f"{path}: weight {tensor.name!r} is stored in an external "
                                  "file; refusing to read files a model names: re-export it "
                                  "with the weights inside")
-    for node in model.graph.node:
+    for node in graph.node:
         if node.domain not in STANDARD_DOMAINS:
             raise IntegrityError(f"{path}: operator {node.op_type!r} of domain "
                                  f"{node.domain!r} is not standard ONNX; re-export with "
                                  "standard operators only")
+        if node.op_type in SIZED_BY_DATA:
+            raise IntegrityError(f"{path}: operator {node.op_type!r} sizes its output by a "
+                                 "value computed at run time (a small file could claim "
+                                 "gigabytes per call); a navigator policy needs none: "
+                                 "re-export it with assure export")
+        if node.op_type in SIZED_BY_SHAPE:
+            _check_allocation(node, graph, path)
+
+
+def _check_allocation(node: Any, graph: Any, path: Path) -> None:
+    """ConstantOfShape and Expand: the shape a constant, its element count bounded."""
+    from onnx import numpy_helper
+
+    shape_name = node.input[-1] if node.op_type == "Expand" else node.input[0]
+    constants = {t.name: t for t in graph.initializer}
+    constants.update({o: a.t for n in graph.node if n.op_type == "Constant"
+                      for o in n.output for a in n.attribute if a.name == "value"})
+    if shape_name not in constants:
+        raise IntegrityError(f"{path}: operator {node.op_type!r} takes its shape from a value "
+                             "computed at run time; give it a constant shape (re-export it)")
+    dims = numpy_helper.to_array(constants[shape_name]).astype(np.float64).ravel()
+    count = float(np.prod(np.abs(dims))) if dims.size else 1.0
+    if count > MAX_ONNX_ELEMENTS:
+        raise IntegrityError(f"{path}: operator {node.op_type!r} allocates {count:.3g} elements "
+                             f"per call, beyond the limit of {MAX_ONNX_ELEMENTS:,} "
+                             "(docs/limits.md); re-export it")
 
 
 def _check_graph(model: Any, metadata: dict[str, Any], path: Path) -> None:
@@ -195,8 +262,8 @@ def _check_sidecar(path: Path, sha256: str) -> None:
     if not sidecar.is_file():
         return
     try:
-        record = json.loads(read_bytes(sidecar, "ONNX sidecar manifest"))
-    except (ValueError, UnicodeDecodeError):
+        record = parse_json(read_bytes(sidecar, "ONNX sidecar manifest"), str(sidecar))
+    except InputError:
         record = None
     if not isinstance(record, dict) or record.get("format") != fmt.SIDECAR_FORMAT:
         raise IntegrityError(f"{sidecar}: not an {fmt.SIDECAR_FORMAT} manifest; re-export "
