@@ -44,6 +44,7 @@ COMMAND_MODULES = (
     "assure.commands.safety",
     "assure.commands.sign",
     "assure.commands.export",
+    "assure.commands.estimate",
 )
 EXIT_INTERRUPTED = 130
 EXIT_BROKEN_PIPE = 141
