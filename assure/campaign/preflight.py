@@ -45,11 +45,15 @@ def campaign_inputs(cfg: CampaignConfig, root: Path) -> list[Path]:
     return [root / n for n in named if n]
 
 
+OUTPUTS = ("campaign.sqlite", "campaign.sqlite-wal", "campaign.sqlite-shm",
+           "campaign.sqlite-journal", "campaign.sqlite.lock", "results.json", "evidence.json",
+           "junit.xml", "report.html", "summary.md", "argument.gsn.yaml", "suites")
+"""What a campaign writes into --out (a folder the user already had may hold other files)."""
+
+
 def check_outputs(cfg: CampaignConfig, root: Path, out_dir: Path,
                   config_path: Path | None) -> None:
     """No file the campaign writes is one it reads (``--out .`` beside suites/NAME.json)."""
-    from assure.campaign.run import OUTPUTS
-
     inputs = [config_path, *campaign_inputs(cfg, root)]
     written = [out_dir / n for n in OUTPUTS if n != "suites"]
     written += [out_dir / "suites" / f"{e.name}.json" for e in cfg.suites]

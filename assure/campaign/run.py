@@ -17,7 +17,7 @@ from assure.campaign.config import CampaignConfig, load_campaign
 from assure.campaign.context import CampaignContext
 from assure.campaign.equivalence import deployment_equivalence
 from assure.campaign.plan import declared_candidates, plan_units, with_candidates
-from assure.campaign.preflight import preflight
+from assure.campaign.preflight import OUTPUTS, preflight
 from assure.campaign.safety_case import write_safety_case
 from assure.campaign.store import ResultStore
 from assure.campaign.streams import Stream, on_stream, stream_record
@@ -146,12 +146,6 @@ def _evaluate(
         ctx.store.put(unit.store_key, unit.spec(), columns)
         report("evaluate", i, len(pending))
     return len(pending)
-
-
-OUTPUTS = ("campaign.sqlite", "campaign.sqlite-wal", "campaign.sqlite-shm",
-           "campaign.sqlite-journal", "campaign.sqlite.lock", "results.json", "evidence.json",
-           "junit.xml", "report.html", "summary.md", "argument.gsn.yaml", "suites")
-"""What a campaign writes into --out (a folder the user already had may hold other files)."""
 
 
 @contextmanager

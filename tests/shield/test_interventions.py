@@ -10,10 +10,14 @@ from assure.world.batch import LayoutBatch
 from assure.world.layout import Layout
 
 
+_WALL = [[x, 1] for x in range(5)]
+
+
 def _corridor_run():
-    # A 5x1 corridor: "always north" is always blocked; the shield flies east instead.
-    short = Layout.create([5, 1], [], (0, 0), (1, 0))
-    long = Layout.create([5, 1], [], (0, 0), (4, 0))
+    # A corridor one cell high (a grid side of 1 is refused, so the row above is walled):
+    # "always north" is always blocked; the shield flies east instead.
+    short = Layout.create([5, 2], _WALL, (0, 0), (1, 0))
+    long = Layout.create([5, 2], _WALL, (0, 0), (4, 0))
     nav = ShieldedNavigator(FixedNavigator([1.0, 0, 0, 0]), log_events=True)
     return run_batch(nav, LayoutBatch.from_layouts([short, long]), deterministic=True)
 
@@ -54,7 +58,7 @@ def test_log_caps_events_but_not_counts_and_resets():
 
 
 def test_event_column_is_opt_in():
-    lay = Layout.create([5, 1], [], (0, 0), (4, 0))
+    lay = Layout.create([5, 2], _WALL, (0, 0), (4, 0))
     cols = run_batch(ShieldedNavigator(FixedNavigator([1.0, 0, 0, 0])),
                      LayoutBatch.from_layouts([lay]), deterministic=True)
     assert "intervention_log" not in cols and cols["interventions"].tolist() == [4]
