@@ -29,6 +29,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="multiply every lesson budget (below 1 for quick runs)")
     p.add_argument("--mask-in-loop", action="store_true",
                    help="mask blocked moves out of the policy in rollouts and updates")
+    p.add_argument("--init-from", metavar="FOLDER", default=None,
+                   help="start from this policy folder's weights (same network) instead of "
+                   "random ones; its training layouts stay in the new training set")
     p.add_argument("--time-budget", type=float, default=None,
                    help="wall-clock minutes; each lesson ends by its budget-weighted share")
     p.add_argument("--eval-episodes", type=int, default=200,
@@ -75,8 +78,15 @@ def _options(args: argparse.Namespace) -> Any:
     limits.check_seed(args.seed)
     curriculum = load_curriculum(args.curriculum).scaled(args.budget_scale)
     budget_s = None if args.time_budget is None else args.time_budget * 60.0
-    return TrainOptions(args.algo, curriculum, memory=memory, seed=args.seed,
-                        mask_in_loop=args.mask_in_loop, time_budget_s=budget_s)
+    options = TrainOptions(args.algo, curriculum, memory=memory, seed=args.seed,
+                           mask_in_loop=args.mask_in_loop, time_budget_s=budget_s,
+                           init_from=args.init_from)
+    if args.init_from is not None:  # refused now, not after the first lesson's set-up
+        from assure.training.loop import network_dict
+        from assure.training.warm_start import start_weights
+
+        start_weights(args.init_from, args.algo, network_dict(options))
+    return options
 
 
 class _Bar:
@@ -127,9 +137,9 @@ def _resume(args: argparse.Namespace) -> int:
     from assure.training.checkpoint import read_checkpoint
     from assure.training.loop import TrainOptions
 
-    if args.algo is not None or args.seeds is not None:
+    if args.algo is not None or args.seeds is not None or args.init_from is not None:
         raise InputError("--resume DIR: the run's options come from its checkpoint; "
-                         "give no --algo or --seeds")
+                         "give no --algo, --seeds or --init-from")
     ckpt = read_checkpoint(args.resume)
     header = {k: ckpt.meta[k] for k in ("options", "command", "eval_episodes")}
     options = TrainOptions.from_meta(header["options"])

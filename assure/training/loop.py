@@ -49,20 +49,22 @@ class TrainOptions:
     time_budget_s: float | None = None
     """Wall-clock budget: lesson i must end by its budget-weighted share of it (reason
     "time"), so a run on a loaded machine still finishes when planned."""
-
+    init_from: str | None = None
+    """A policy folder whose weights the run starts from (assure.training.warm_start)."""
 
     def to_meta(self) -> dict[str, Any]:
         """The options as a checkpoint keeps them (JSON)."""
         return {"algo": self.algo, "memory": self.memory, "seed": self.seed,
                 "mask_in_loop": self.mask_in_loop, "time_budget_s": self.time_budget_s,
-                "curriculum": self.curriculum.to_dict(),
+                "init_from": self.init_from, "curriculum": self.curriculum.to_dict(),
                 "curriculum_source": self.curriculum.source}
 
     @classmethod
     def from_meta(cls, meta: dict[str, Any]) -> TrainOptions:
         curriculum = parse_curriculum(meta["curriculum"], meta["curriculum_source"])
         return cls(meta["algo"], curriculum, memory=meta["memory"], seed=meta["seed"],
-                   mask_in_loop=meta["mask_in_loop"], time_budget_s=meta["time_budget_s"])
+                   mask_in_loop=meta["mask_in_loop"], time_budget_s=meta["time_budget_s"],
+                   init_from=meta.get("init_from"))
 
 
 @dataclass
@@ -267,6 +269,10 @@ def train(
         log.restore(resume.meta["log"])
         summaries, elapsed = list(resume.meta["summaries"]), float(resume.meta["elapsed_s"])
         _fresh_episodes(model, env)
+    elif options.init_from is not None:
+        from assure.training.warm_start import load_start
+
+        load_start(model, options.init_from, options.algo, network_dict(options))
     t0 = time.time() - elapsed
     for i in range(first_lesson, len(cur.lessons)):
         lesson = cur.lessons[i]

@@ -81,10 +81,18 @@ def write_artifact(
     # Compact: thousands of windows; the CSV beside it is the human-readable copy.
     atomic_write_json(folder / "training_log.json", result.log.to_json(), indent=None)
     atomic_write_text(folder / "training_log.csv", result.log.to_csv())
+    lessons = result.env.training_set()
+    start = None
+    if options.init_from is not None:
+        from assure.training.warm_start import start_lessons, start_record
+
+        # The starting weights' layouts are this policy's training layouts too.
+        start = start_record(options.init_from)
+        lessons = start_lessons(options.init_from) + lessons
     training_set = {
         "sampler": "assure.world.sampling.LayoutStream",
         "chunk": CHUNK,
-        "lessons": result.env.training_set(),
+        "lessons": lessons,
     }
     atomic_write_json(folder / "training_set.json", training_set)
     policy.set_training_mode(False)
@@ -113,6 +121,7 @@ def write_artifact(
         "reward": "the paper's (no shaping): training and evaluation alike",
         "total_steps": int(result.env.total_steps),
         "seeds": {"run": options.seed, "lessons": [d["seed"] for d in training_set["lessons"]]},
+        "init_from": start,
         "versions": versions(),
         "training_wall_time_s": round(result.wall_time_s, 1),
         "time_budget_s": options.time_budget_s,
