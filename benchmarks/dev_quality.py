@@ -53,7 +53,7 @@ CONFIGS = ((32, 32), (32, 64), (32, 128), (32, 256), (64, 64), (64, 128), (64, 2
 CHUNK = 500
 MAX_STEPS = 1000
 KEYS = ("successes", "collisions", "timeouts", "success_rate_solvable", "fallback_share",
-        "rta_takeovers", "mean_success_length", "spl")
+        "rta_takeovers", "takeover_episodes", "mean_success_length", "spl")
 
 
 def parse_variant(text: str) -> RTAOptions:
@@ -74,6 +74,14 @@ def dev_edge_layouts() -> list:
     return generate_from_spec(dataclasses.replace(spec, entries=entries))
 
 
+def with_takeover_episodes(result: EvalResult) -> dict[str, Any]:
+    """summarize(), plus the episodes in which the fallback took over at least once."""
+    out = summarize(result)
+    if "rta_takeovers" in result.columns:
+        out["takeover_episodes"] = int((result.columns["rta_takeovers"] > 0).sum())
+    return out
+
+
 def paper_run(navigator, size: int, k: int, episodes: int) -> dict[str, Any]:
     seed = paper_seed(DEV_BASE, size, k)
     layouts = sample_layouts((size, size), k, episodes, seed)
@@ -81,7 +89,7 @@ def paper_run(navigator, size: int, k: int, episodes: int) -> dict[str, Any]:
                        seed=seed * 7919 + i, max_steps=MAX_STEPS)
              for i in range(0, episodes, CHUNK)]
     cols = {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
-    return summarize(EvalResult(navigator.name, False, cols))
+    return with_takeover_episodes(EvalResult(navigator.name, False, cols))
 
 
 def edge_run(navigator, layouts: list) -> dict[str, Any]:
@@ -90,7 +98,7 @@ def edge_run(navigator, layouts: list) -> dict[str, Any]:
     for lay, outcome in zip(layouts, result.columns["outcome"], strict=True):
         fams[lay.tags[0]]["episodes"] += 1
         fams[lay.tags[0]]["successes"] += int(outcome == "success")
-    return {**summarize(result), "families": dict(fams)}
+    return {**with_takeover_episodes(result), "families": dict(fams)}
 
 
 def fmt(value: Any) -> str:
