@@ -73,11 +73,33 @@ def read_input_text(path: str | os.PathLike[str], what: str = "file") -> str:
 
 
 def sha256_file(path: str | os.PathLike[str]) -> str:
-    """Hex sha256 of a file's bytes, read in chunks."""
-    digest = hashlib.sha256()
-    with open(path, "rb") as handle:
-        for chunk in iter(lambda: handle.read(1 << 20), b""):
-            digest.update(chunk)
+    """Hex sha256 of a regular file's bytes, read in chunks; a FIFO, device or other special
+    file, or a file over MAX_HASHED_BYTES, is an InputError before anything is read (a
+    /proc file, which claims 0 bytes, is cut off at the bound)."""
+    import stat
+
+    from assure.errors import InputError
+    from assure.limits import MAX_HASHED_BYTES
+
+    digest, n = hashlib.sha256(), 0
+    try:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        with os.fdopen(fd, "rb") as handle:
+            info = os.fstat(handle.fileno())
+            if not stat.S_ISREG(info.st_mode):
+                raise InputError(f"{path}: not a regular file; give the file itself")
+            if info.st_size > MAX_HASHED_BYTES:
+                raise InputError(f"{path}: {info.st_size:,} bytes, over the "
+                                 f"{MAX_HASHED_BYTES:,}-byte limit of hashed files "
+                                 "(docs/limits.md)")
+            for chunk in iter(lambda: handle.read(1 << 20), b""):
+                n += len(chunk)
+                if n > MAX_HASHED_BYTES:
+                    raise InputError(f"{path}: more than {MAX_HASHED_BYTES:,} bytes "
+                                     "(docs/limits.md)")
+                digest.update(chunk)
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read ({exc.strerror or exc})") from None
     return digest.hexdigest()
 
 

@@ -22,6 +22,9 @@ MAX_SEED = 2**32 - 1
 """Seeds are whole numbers 0..MAX_SEED (what every random generator used accepts)."""
 MAX_INPUT_BYTES = 64 * 1024 * 1024
 """Largest input file read (a layout suite, config, manifest, evidence): 64 MiB."""
+MAX_HASHED_BYTES = 256 * 1024 * 1024
+"""Largest file hashed (a policy's weights, an ONNX file, a suite): 256 MiB; a larger one
+(a sparse file of 200 GB, say) is refused before a byte is read."""
 MAX_JSON_DEPTH = 64
 """Deepest nesting of JSON arrays/objects in an input file (a layout suite needs 4)."""
 MAX_YAML_ALIASES = 100

@@ -11,6 +11,7 @@ from typing import Any
 
 from assure.campaign.config import CampaignConfig
 from assure.campaign.store import ResultStore
+from assure.environment import environment_fingerprint
 from assure.fingerprint import code_fingerprint
 from assure.results.candidate import Candidate
 from assure.safety import default_ffa_path, default_requirements_path
@@ -38,7 +39,8 @@ class CampaignContext:
         A finished, unchanged campaign then re-runs no phase; a changed input or new code
         re-runs exactly the phases that read it.
         """
-        text = json.dumps([phase, code_fingerprint(), inputs], sort_keys=True, default=str)
+        made_by = [code_fingerprint(), environment_fingerprint()]
+        text = json.dumps([phase, *made_by, inputs], sort_keys=True, default=str)
         key = f"{phase}:{hashlib.sha256(text.encode()).hexdigest()}"
         found = self.store.get_meta(key)
         if found is None:

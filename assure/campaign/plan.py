@@ -8,6 +8,7 @@ from pathlib import Path
 from assure.campaign.config import CampaignConfig, CandidateEntry, NavigatorEntry
 from assure.campaign.risk_models import ShieldSpec, missing_message, shield_specs
 from assure.campaign.units import Unit, split
+from assure.environment import environment_fingerprint
 from assure.errors import InputError
 from assure.fileio import sha256_file
 from assure.fingerprint import code_fingerprint
@@ -152,7 +153,8 @@ def plan_units(
         for shield in shields:
             base = {**navigator_fields(name, root), **shield_fields(cfg, shield),
                     "fault": "none", "deterministic": cfg.deterministic,
-                    "max_steps": cfg.max_steps, "code": code_fingerprint()}
+                    "max_steps": cfg.max_steps, "code": code_fingerprint(),
+                    "environment": environment_fingerprint()}
             for size, k in configs:
                 src = RandomLayouts(size, k, paper_seed(cfg.seed, size, k), episodes)
                 run = {**base, "suite": f"paper-{size}-{k}", "source": src, "kind": "paper"}
@@ -224,6 +226,7 @@ def _fault_units(
                     template = {**navigator_fields(name, root), **shield_fields(cfg, shield),
                                 "fault": fault, "suite": part.suite, "source": part.source,
                                 "kind": "fault", "code": code_fingerprint(),
+                                "environment": environment_fingerprint(),
                                 "deterministic": cfg.deterministic, "max_steps": cfg.max_steps}
                     units += split(template, part.n, cfg.chunk)
     return units

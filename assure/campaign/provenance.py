@@ -9,18 +9,27 @@ import assure
 from assure.campaign.context import CampaignContext
 from assure.campaign.plan import PreparedSuite
 from assure.fileio import input_name, sha256_file
+from assure.navigators import plugins
+from assure.navigators.onnx_format import sidecar_path
+from assure.navigators.registry import BASELINES, ONNX_SUFFIX
 
 SUITE_PREFIX = "suite:"
 """Input keys of the evaluated suite copies, ``suite:<name>`` = ``<out>/suites/<name>.json``."""
+PLUGIN_PREFIX = "plugin:"
+"""Input keys of plugin navigators' module trees, ``plugin:<name>`` = the tree's sha256
+(assure.navigators.plugins.plugin_sha256); the gate re-imports and re-hashes the tree."""
 
 
 def input_hashes(ctx: CampaignContext, suites: list[PreparedSuite]) -> dict[str, str]:
     """sha256 of every file the evidence rests on, keyed by path (relative to the root
-    where it lies under it): config, requirements, FFA, policy files, suite sources (files,
-    generating YAMLs, counterexamples), the coverage spec, training-set specs, and the
-    evaluated suite copies."""
+    where it lies under it): config, requirements, FFA, policy files, ONNX navigators and
+    their sidecars, candidates' deployment artifacts, suite sources (files, generating
+    YAMLs, counterexamples), the coverage spec, training-set specs, the evaluated suite
+    copies, and each plugin navigator's module tree (``plugin:<name>``)."""
     hashes = {_rel(p, ctx.root): sha256_file(p) for p in input_files(ctx) if p.is_file()}
     hashes.update({f"{SUITE_PREFIX}{s.name}": s.sha256 for s in suites})
+    hashes.update({f"{PLUGIN_PREFIX}{name}": plugins.plugin_sha256(name)
+                   for name in plugin_navigators(ctx)})
     return dict(sorted(hashes.items()))
 
 
@@ -31,11 +40,20 @@ def input_files(ctx: CampaignContext) -> list[Path]:
         folder = root / entry.name
         if (folder / "manifest.json").is_file():
             files += sorted(p for p in folder.iterdir() if p.is_file())
+        elif folder.suffix == ONNX_SUFFIX:  # an ONNX navigator and its sidecar manifest
+            files += [folder, sidecar_path(folder)]
+    files += [root / c.deployment for c in cfg.candidates if c.deployment]
     files += [root / (s.file or s.generate) for s in cfg.suites]
     files += [root / p for p in cfg.distinctness_train]
     if cfg.coverage_suite:
         files.append(root / cfg.coverage_suite)
     return list(dict.fromkeys(files))
+
+
+def plugin_navigators(ctx: CampaignContext) -> list[str]:
+    """The config's plugin navigators (``module:Class`` or entry-point names)."""
+    return [e.name for e in ctx.cfg.navigators
+            if e.name not in BASELINES and plugins.resolve(e.name) is not None]
 
 
 def sources(ctx: CampaignContext) -> dict[str, str]:

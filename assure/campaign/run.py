@@ -23,11 +23,13 @@ from assure.campaign.store import ResultStore
 from assure.campaign.suites import prepare_suites
 from assure.campaign.training_logs import training_logs
 from assure.campaign.units import Unit, execute
+from assure.environment import environment, environment_fingerprint
 from assure.errors import InputError
 from assure.fingerprint import code_fingerprint
 from assure.outputs import CreatedGuard
 from assure.results.campaign_results import CampaignResults
 from assure.results.records import RunKind
+from assure.safety import signing
 from assure.safety.evidence import CampaignEvidence
 
 Progress = Callable[[str, int, int], None]
@@ -73,9 +75,9 @@ def run_campaign(
     preflight(cfg, root, out_dir, backend, workers)
     # A run refused after this point (a bad suite file, say) removes what it created.
     with _guard(out_dir):
-        store = ResultStore(out_dir / "campaign.sqlite")
+        store = ResultStore(out_dir / "campaign.sqlite", signing.store_secret())
         try:
-            if not store.check_config(_fingerprint(cfg, quick)):
+            if not store.check_config(_fingerprint(cfg, quick), _origin(cfg)):
                 raise InputError(
                     f"--out {out_dir}: holds results of another campaign (or of a --quick "
                     "run); choose another --out or delete the folder"
@@ -95,6 +97,7 @@ def _run(
         suites = prepare_suites(ctx)
         units, plan_notes = plan_units(ctx.cfg, ctx.root, suites.prepared, ctx.quick)
     n_run = _evaluate(ctx, units, backend, workers, progress)
+    plan_notes = [*plan_notes, *_store_notes(ctx.store)]
     records = collect_runs(units, ctx.store, suites.tags)
     with _phase(progress, "coverage"):
         cover = analyses.coverage(ctx, suites.prepared)
@@ -117,7 +120,7 @@ def _run(
         candidates=tuple(c.to_dict() for c in candidates), code_fingerprint=code_fingerprint(),
         sources=provenance.sources(ctx),
         comparisons=ctx.cfg.comparisons.model_dump(mode="json"),
-        equivalence=equivalence,
+        equivalence=equivalence, environment=environment(),
     )
     typed.save(ctx.out_dir / "results.json")
     results = typed.to_dict()
@@ -163,6 +166,24 @@ def _guard(out_dir: Path) -> CreatedGuard:
     if not out_dir.exists():
         return CreatedGuard(out_dir)
     return CreatedGuard(*(out_dir / name for name in OUTPUTS))
+
+
+def _origin(cfg: CampaignConfig) -> dict[str, str]:
+    """What made a store's units: the whole config, the code and the environment."""
+    text = json.dumps(cfg.model_dump(mode="json"), sort_keys=True, default=str)
+    return {"config": hashlib.sha256(text.encode()).hexdigest(), "code": code_fingerprint(),
+            "environment": environment_fingerprint()}
+
+
+def _store_notes(store: ResultStore) -> list[str]:
+    notes = []
+    if store.origin_changed:
+        notes.append("store: made with another config, code or environment; the units that "
+                     "changed were re-run")
+    if store.n_rejected:
+        notes.append(f"store: {store.n_rejected} stored unit(s) failed their integrity check "
+                     "and were re-run")
+    return notes
 
 
 def _fingerprint(cfg: CampaignConfig, quick: bool) -> str:

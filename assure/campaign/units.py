@@ -50,6 +50,9 @@ class Unit:
     code: str = ""
     """Fingerprint of the code that computes it (assure.fingerprint): part of the store key,
     not of the seed, so new code re-runs a unit with the same random draws."""
+    environment: str = ""
+    """Fingerprint of the interpreter and dependencies (assure.environment): part of the
+    store key like ``code``, so a store made in another environment is re-run, not reused."""
 
     @property
     def run_key(self) -> tuple[str, str, str, str, bool]:
@@ -64,7 +67,7 @@ class Unit:
     def key(self) -> str:
         """Hash of what fixes the result: where files lie is left out, their content is not."""
         spec = self.spec()
-        del spec["navigator_path"], spec["kind"], spec["code"]
+        del spec["navigator_path"], spec["kind"], spec["code"], spec["environment"]
         if not spec["risk"]:  # keys (and seeds) of units without the risk part stay as they were
             del spec["risk"]
         spec["source"] = content_key(self.source)
@@ -73,8 +76,9 @@ class Unit:
 
     @property
     def store_key(self) -> str:
-        """Key of the stored result: the content key and the code fingerprint."""
-        return hashlib.sha256(f"{self.key}:{self.code}".encode()).hexdigest()
+        """Key of the stored result: the content key, the code and the environment."""
+        text = f"{self.key}:{self.code}:{self.environment}"
+        return hashlib.sha256(text.encode()).hexdigest()
 
     @property
     def seed(self) -> int:

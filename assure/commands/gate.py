@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import argparse
 
+from assure.errors import InputError
 from assure.gate import run_gate
 from assure.gate.junit import gate_suite, write_junit
+from assure.gate.recheck import DEFAULT_SECONDS, RecheckOptions
 from assure.gate.release import release
+from assure.limits import MAX_BUDGET_S, check_int
 from assure.outputs import check_dir_target, check_file_target
 
 
@@ -17,27 +20,53 @@ def register(sub: argparse._SubParsersAction) -> None:
                    "results.json)")
     g.add_argument("--candidate", default=None, metavar="POLICY[@SHIELD]",
                    help="the candidate to judge (default: the only one)")
-    g.add_argument("--baseline", default=None, help="evidence folder of the released model")
-    g.add_argument("--baseline-candidate", default=None, metavar="POLICY[@SHIELD]",
-                   help="the released candidate in --baseline (default: its only one)")
+    g.add_argument("--baseline", default=None, metavar="RELEASE",
+                   help="the release the candidate would replace (a folder assure release "
+                   "made); its candidate is the one release.json names")
     g.add_argument("--junit", default=None, help="write JUnit XML here")
     g.add_argument("--root", default=".", help="project root the evidence inputs resolve from")
+    _proof_arguments(g)
     g.set_defaults(run=run_gate_command)
     r = sub.add_parser("release", help="copy a candidate that passed the gate into releases/")
     r.add_argument("candidate", help="policy folder (POLICY or POLICY@SHIELD)")
     r.add_argument("--evidence", required=True, help="campaign output folder")
-    r.add_argument("--baseline", default=None, help="evidence folder of the released model")
-    r.add_argument("--baseline-candidate", default=None, metavar="POLICY[@SHIELD]",
-                   help="the released candidate in --baseline (default: its only one)")
+    r.add_argument("--baseline", default=None, metavar="RELEASE",
+                   help="the release this one replaces (required once --out holds a release)")
+    r.add_argument("--first-release", action="store_true",
+                   help="say this is the first release (--out holds none), so no baseline")
     r.add_argument("--out", default="releases", help="release root (default releases/)")
     r.add_argument("--root", default=".", help="project root the evidence inputs resolve from")
+    _proof_arguments(r)
     r.set_defaults(run=run_release)
+
+
+def _proof_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--recheck", type=int, default=None, metavar="N",
+                   help="random work units to re-execute besides one of every run a required "
+                   "criterion reads (default: as many as --recheck-seconds allows); 0: none, "
+                   "only for evidence signed by a trusted runner")
+    p.add_argument("--recheck-seconds", type=float, default=DEFAULT_SECONDS,
+                   metavar="S", help=f"time budget of the random re-execution (default "
+                   f"{DEFAULT_SECONDS:g})")
+    p.add_argument("--trusted-key", default=None, metavar="PUB.pem",
+                   help="the CI runner's Ed25519 public key (default "
+                   "$ASSURE_EVIDENCE_PUBLIC_KEY_FILE); with one, unsigned or mis-signed "
+                   "evidence is refused")
+
+
+def recheck_options(args: argparse.Namespace) -> RecheckOptions:
+    if args.recheck is not None:
+        check_int(args.recheck, "--recheck", 0, 1_000_000)
+    if not 0 < args.recheck_seconds <= MAX_BUDGET_S:  # NaN fails too
+        raise InputError(f"--recheck-seconds {args.recheck_seconds}: give seconds above 0 and "
+                         f"at most {MAX_BUDGET_S:g}")
+    return RecheckOptions(n_units=args.recheck, seconds=args.recheck_seconds)
 
 
 def run_gate_command(args: argparse.Namespace) -> int:
     check_file_target(args.junit, "--junit")  # before any work: never a late traceback
     result = run_gate(args.evidence, args.candidate, args.baseline, root=args.root,
-                      baseline_candidate=args.baseline_candidate)
+                      recheck=recheck_options(args), trusted_key=args.trusted_key)
     if args.junit:
         write_junit(args.junit, result.case, [gate_suite(result)])
     print(f"candidate {result.candidate}")
@@ -48,6 +77,8 @@ def run_gate_command(args: argparse.Namespace) -> int:
         print(f"forged       {line}")
     for line in result.stale:
         print(f"stale        {line}")
+    for line in [*result.notes, *(result.recheck.lines() if result.recheck else [])]:
+        print(f"proof        {line}")
     if result.baseline is not None:
         for comp in result.baseline.comparisons:
             print(f"baseline     {comp.sentence()}")
@@ -61,6 +92,7 @@ def run_gate_command(args: argparse.Namespace) -> int:
 def run_release(args: argparse.Namespace) -> int:
     check_dir_target(args.out, "--out")
     target = release(args.candidate, args.evidence, args.out, root=args.root,
-                     baseline_dir=args.baseline, baseline_candidate=args.baseline_candidate)
+                     baseline_dir=args.baseline, first_release=args.first_release,
+                     recheck=recheck_options(args), trusted_key=args.trusted_key)
     print(f"released {args.candidate} to {target}")
     return 0

@@ -13,10 +13,13 @@ from pathlib import Path
 from assure.errors import InputError
 from assure.fileio import input_path
 from assure.gate.baseline import BaselineVerdict, compare_with_baseline
+from assure.gate.baseline_release import BaselineRelease, check_not_own
 from assure.gate.integrity import forged_results, stale_inputs
+from assure.gate.proof import prove
+from assure.gate.recheck import RecheckOptions, RecheckReport
 from assure.results.campaign_results import CampaignResults
 from assure.results.candidate import Candidate
-from assure.safety import load_evidence, load_requirements
+from assure.safety import load_evidence, load_requirements, signing
 from assure.safety.case import judge_candidates
 from assure.safety.evidence import CampaignEvidence, EvidenceSet, RequirementVerdict
 
@@ -41,6 +44,10 @@ class GateResult:
     """Inputs (or code) that changed since the evidence was made."""
     baseline: BaselineVerdict | None = None
     """The comparison with the released baseline, when one was given."""
+    recheck: RecheckReport | None = None
+    """What the gate re-executed (None: skipped, see ``notes``)."""
+    notes: list[str] = field(default_factory=list)
+    """What the gate did besides judging: signature checked, re-execution skipped and why."""
 
     @property
     def regressions(self) -> list[str]:
@@ -103,29 +110,43 @@ class EvidenceFolder:
 def run_gate(
     evidence_dir: str | Path, candidate: str | None = None,
     baseline_dir: str | Path | None = None, root: str | Path = ".",
-    baseline_candidate: str | None = None,
+    recheck: RecheckOptions | None = None, trusted_key: str | None = None,
 ) -> GateResult:
-    """Judge one candidate of a campaign's evidence; with a baseline, also against it."""
+    """Judge one candidate of a campaign's evidence; with a baseline release (the folder
+    ``assure release`` made, assure.gate.baseline_release), also against it.
+
+    ``recheck``: how much to re-execute (assure.gate.recheck); ``trusted_key``: the runner's
+    public key file (else ``ASSURE_EVIDENCE_PUBLIC_KEY_FILE``): with one, the evidence must
+    carry its valid signature (assure.safety.signing).
+    """
     folder = EvidenceFolder.read(evidence_dir)
     cand = folder.candidate(candidate)
-    base = EvidenceFolder.read(baseline_dir, "--baseline") if baseline_dir else None
+    base = BaselineRelease.read(baseline_dir, signing.trusted_key(trusted_key)) \
+        if baseline_dir else None
+    if base is not None:
+        check_not_own(base, folder.evidence)
     root = Path(root)
     forged = forged_results(folder.path, folder.evidence, folder.results)
     rederived = _rederive(folder, root)
     forged += _disagreements(folder.evidence, rederived) + _unsigned(root / cand.policy)
     stale = stale_inputs(folder.path, root, folder.results.inputs,
-                         folder.evidence.code_fingerprint)
+                         folder.evidence.code_fingerprint, folder.results.environment)
     case = rederived.case(cand.name)
     if case is None:  # judge_candidates makes a case for every candidate the results name
         raise InputError(f"{folder.path}: no case for candidate {cand.name} could be derived; "
                          "re-run the campaign")
+    proof = prove(folder.path, root, folder.results, case, recheck or RecheckOptions(),
+                  trusted_key, skip=bool(forged or stale))
+    forged += proof.forged
     versus = None
     if base is not None:
-        versus = compare_with_baseline(folder.results, cand, base.results,
-                                       base.candidate(baseline_candidate, "--baseline-candidate"))
+        forged += base.problems
+        if base.results is not None and base.candidate is not None and not base.problems:
+            versus = compare_with_baseline(folder.results, cand, base.results, base.candidate)
     failed = [r.id for r in case.requirements if r.required and r.verdict == "fails"]
     missing = [r.id for r in case.requirements if r.required and r.verdict == "no-evidence"]
-    return GateResult(cand.name, case, folder.evidence, failed, missing, forged, stale, versus)
+    return GateResult(cand.name, case, folder.evidence, failed, missing, forged, stale, versus,
+                      proof.recheck, proof.notes)
 
 
 def _unsigned(policy: Path) -> list[str]:

@@ -3,21 +3,26 @@
 - results.json is the file the evidence was derived from (its sha256 is in evidence.json);
 - each run's counts agree with its own per-episode outcomes;
 - every input file (config, requirements, FFA, policy files, suite sources and copies,
-  training-set specs) still has the sha256 the evidence records, and the code is the code
-  that made it (assure.fingerprint).
+  training-set specs, ONNX files, deployment artifacts, plugin sources) still has the
+  sha256 the evidence records, read only inside the evidence folder, the project root and
+  the package, and the code and environment are those that made it (assure.fingerprint,
+  assure.environment).
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from assure.fileio import input_path, sha256_file
+from assure.environment import differences, environment
+from assure.errors import InputError
+from assure.fileio import PACKAGE_INPUT, input_path, sha256_file
 from assure.fingerprint import code_fingerprint
+from assure.limits import SAFE_NAME
 from assure.results.campaign_results import CampaignResults
 from assure.results.records import RunRecord
 from assure.safety.evidence import CampaignEvidence
 
-SUITE_PREFIX = "suite:"
+SUITE_PREFIX, PLUGIN_PREFIX = "suite:", "plugin:"
 
 
 def forged_results(folder: Path, evidence: CampaignEvidence, results: CampaignResults) -> list[str]:
@@ -38,25 +43,67 @@ def _inconsistent(run: RunRecord) -> list[str]:
             for w in run.tally_mismatches()]
 
 
-def stale_inputs(folder: Path, root: Path, inputs: dict[str, str], code: str) -> list[str]:
-    """Inputs (and code) that differ from those the evidence was made from, each named."""
+def stale_inputs(folder: Path, root: Path, inputs: dict[str, str], code: str,
+                 environment_then: dict | None = None) -> list[str]:
+    """Inputs (and code, and environment) that differ from those the evidence was made
+    from, each named. Hashing stops at the first changed input: the gate has its answer, and
+    hashing on would only spend time and tell what other files hold."""
     found = []
     if code != code_fingerprint():
         found.append(f"code: the installed assure differs from the code that made the evidence "
                      f"(fingerprint {code[:12]} then, {code_fingerprint()[:12]} now); re-run "
                      "the campaign")
+    changed = differences(environment_then, environment())
+    if changed:
+        found.append(f"environment: the evidence was made in another environment than the "
+                     f"gate's ({'; '.join(changed[:4])}); re-run the campaign where the gate "
+                     "runs")
     for name, recorded in sorted(inputs.items()):
-        path = _input_path(name, folder, root)
-        if not path.is_file():
-            found.append(f"input {name}: no longer at {path}; re-run the campaign")
-        elif sha256_file(path) != recorded:
-            found.append(f"input {name}: changed since the evidence was made (sha256 "
-                         f"{recorded[:12]} then, {sha256_file(path)[:12]} now); re-run the "
-                         "campaign")
+        why = _changed(name, recorded, folder, root)
+        if why:
+            found.append(f"input {name}: {why}")
+            break
     return found
 
 
-def _input_path(name: str, folder: Path, root: Path) -> Path:
+def _changed(name: str, recorded: str, folder: Path, root: Path) -> str:
+    """Why one input is not as recorded ('' when it is)."""
+    if name.startswith(PLUGIN_PREFIX):
+        from assure.navigators.plugins import plugin_sha256
+
+        now = plugin_sha256(name[len(PLUGIN_PREFIX):])
+        return "" if now == recorded else (f"its module tree changed since the evidence was "
+                                           f"made (sha256 {recorded[:12]} recorded); re-run "
+                                           "the campaign")
+    try:
+        path = readable_input(name, folder, root)
+        if not path.is_file():
+            return f"no longer at {path}; re-run the campaign"
+        if sha256_file(path) != recorded:
+            return (f"changed since the evidence was made (sha256 {recorded[:12]} recorded); "
+                    "re-run the campaign")
+    except InputError as exc:
+        return f"{exc}"
+    return ""
+
+
+def readable_input(name: str, folder: Path, root: Path) -> Path:
+    """Where the gate reads input ``name``: inside the evidence folder (``suite:NAME``),
+    the project root or the installed package, never elsewhere (InputError otherwise), so
+    results.json cannot make the gate open, hash or report on any file of the machine."""
     if name.startswith(SUITE_PREFIX):
-        return folder / "suites" / f"{name[len(SUITE_PREFIX):]}.json"
-    return input_path(name, root)
+        suite = name[len(SUITE_PREFIX):]
+        if not SAFE_NAME.match(suite):
+            raise InputError(f"suite name {suite!r} is not a plain name; the results were "
+                             "edited")
+        return _inside(folder / "suites" / f"{suite}.json", folder)
+    if name.startswith(PACKAGE_INPUT):
+        return _inside(input_path(name, root), Path(__file__).resolve().parents[1])
+    return _inside(input_path(name, root), root)
+
+
+def _inside(path: Path, base: Path) -> Path:
+    if not path.resolve().is_relative_to(base.resolve()):
+        raise InputError(f"{path}: lies outside {base} (the project root, the evidence "
+                         "folder or the package); the gate reads nothing else")
+    return path

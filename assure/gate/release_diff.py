@@ -17,8 +17,11 @@ from typing import Any
 
 from assure.errors import InputError
 from assure.gate.baseline import BaselineVerdict, compare_with_baseline, deployed_runs
+from assure.gate.baseline_release import EVIDENCE, RECORD
 from assure.gate.decision import EvidenceFolder, run_gate
 from assure.gate.noninferiority import Comparison
+from assure.gate.recheck import RecheckOptions
+from assure.inputs import read_json
 from assure.results.candidate import Candidate
 from assure.results.records import RunRecord
 
@@ -112,7 +115,7 @@ def release_diff(evidence_dir: str | Path, baseline_dir: str | Path,
     Raises InputError when either folder is not campaign evidence.
     """
     now = EvidenceFolder.read(evidence_dir)
-    then = EvidenceFolder.read(baseline_dir, "--baseline")
+    then = EvidenceFolder.read(_evidence_of(Path(baseline_dir)), "--baseline")
     cands = [Candidate.from_dict(c) for c in now.results.candidates]
     return ReleaseDiff(
         baseline=display_path(baseline_dir, root),
@@ -123,6 +126,16 @@ def release_diff(evidence_dir: str | Path, baseline_dir: str | Path,
         bins_lost=sorted(_covered(then) - _covered(now)),
         inputs_changed=_inputs_changed(then.results.inputs, now.results.inputs),
     )
+
+
+def _evidence_of(baseline: Path) -> Path:
+    """A release folder's evidence copy (assure.gate.baseline_release), else the folder."""
+    return baseline / EVIDENCE if (baseline / RECORD).is_file() else baseline
+
+
+def _release_of(then: EvidenceFolder) -> Path | None:
+    """The release folder whose evidence copy ``then`` is, or None (an evidence folder)."""
+    return then.path.parent if (then.path.parent / RECORD).is_file() else None
 
 
 def display_path(path: str | Path, root: str | Path) -> str:
@@ -163,7 +176,11 @@ def _per_layout(rules: list[dict[str, Any]], suite: str) -> bool:
 
 def _released_candidate(then: EvidenceFolder, cand: Candidate) -> str | None:
     """The released candidate to compare with: the same name, the only one, or the same
-    policy; None when the baseline has none that fits."""
+    policy; None when the baseline has none that fits. A release's is the one it released."""
+    release = _release_of(then)
+    if release is not None:
+        released = read_json(release / RECORD, "release record").get("candidate") or {}
+        return str(released["name"]) if released.get("name") else None
     names = [c["name"] for c in then.results.candidates]
     if cand.name in names:
         return cand.name
@@ -178,8 +195,10 @@ def _gate(now: EvidenceFolder, then: EvidenceFolder, cand: Candidate, base_name:
     """The gate's decision with this baseline; where the gate cannot run here (say, the
     inputs are not under ``root``), the comparison alone, which is the gate's own step."""
     try:
-        result = run_gate(now.path, cand.name, then.path, root=root,
-                          baseline_candidate=base_name)
+        # The gate takes a release as its baseline (an evidence folder gets the comparison
+        # alone); a preview, so without re-execution (the gate's own run re-executes).
+        result = run_gate(now.path, cand.name, _release_of(then) or then.path, root=root,
+                          recheck=RecheckOptions(enabled=False))
     except InputError as exc:
         verdict = compare_with_baseline(now.results, cand, then.results,
                                         Candidate.parse(base_name))

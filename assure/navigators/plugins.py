@@ -18,8 +18,10 @@ Example:
 
 from __future__ import annotations
 
+import hashlib
 import importlib
 import inspect
+import os
 import re
 from importlib.metadata import entry_points
 from pathlib import Path
@@ -100,8 +102,44 @@ def _check_protocol(name: str, navigator: Any) -> None:
         raise InputError(f"--navigator {name!r}: {', '.join(missing)} not callable; {FIX}")
 
 
-def plugin_sha256(name: str) -> str:
-    """sha256 of the plugin's source file (its code is outside assure's fingerprint)."""
-    cls = _import_class(name, resolve(name) or name)
+MAX_PLUGIN_FILES = 2000
+"""Most source files of one plugin's module tree (docs/limits.md)."""
+
+
+def plugin_files(name: str) -> list[Path]:
+    """The plugin's module tree: every ``.py`` file of its top-level package, or, for a
+    top-level module, every ``.py`` file beside it (the helpers it may import). A plugin
+    inside assure is its one file (the rest is the code fingerprint's)."""
+    spec = resolve(name) or name
+    cls = _import_class(name, spec)
     source = getattr(inspect.getmodule(cls), "__file__", None)
-    return sha256_file(source) if source and Path(source).is_file() else ""
+    if not source:
+        return []
+    top = importlib.import_module(spec.partition(":")[0].split(".")[0])
+    here = Path(__file__).resolve().parents[1]
+    if Path(source).resolve().is_relative_to(here):
+        return [Path(source)]
+    if getattr(top, "__path__", None):
+        base = Path(next(iter(top.__path__)))
+        files = (p for p in base.rglob("*.py") if "__pycache__" not in p.parts)
+    else:
+        files = Path(top.__file__).parent.glob("*.py")
+    found = sorted(p for p in files if p.is_file())
+    if len(found) > MAX_PLUGIN_FILES:
+        raise InputError(f"--navigator {name!r}: its module tree holds {len(found)} files, "
+                         f"more than {MAX_PLUGIN_FILES} (docs/limits.md); package it alone")
+    return found
+
+
+def plugin_sha256(name: str) -> str:
+    """sha256 over the plugin's module tree (:func:`plugin_files`): its code is outside
+    assure's fingerprint, and a changed helper module changes what it does."""
+    files = plugin_files(name)
+    if not files:
+        return ""
+    base = Path(os.path.commonpath([p.parent for p in files]))  # where it lies is not hashed
+    digest = hashlib.sha256()
+    for path in files:
+        rel = path.relative_to(base).as_posix()
+        digest.update(rel.encode() + b"\0" + bytes.fromhex(sha256_file(path)))
+    return digest.hexdigest()

@@ -51,6 +51,9 @@ class CampaignResults:
     equivalence: dict[str, Any] | None = None
     """Per candidate that names a deployment artifact: the artifact flown against its policy
     (assure.campaign.equivalence), keyed by candidate name."""
+    environment: dict[str, Any] | None = None
+    """The interpreter, platform and dependency versions that made every result
+    (assure.environment); the gate refuses evidence from another environment than its own."""
 
     def coverage_section(self) -> CoverageSection | None:
         """The coverage section, typed (None when the campaign had no coverage phase)."""
@@ -66,7 +69,7 @@ class CampaignResults:
             "training": self.training, "inputs": self.inputs, "code_version": self.code_version,
             "candidates": list(self.candidates), "code_fingerprint": self.code_fingerprint,
             "sources": self.sources, "comparisons": self.comparisons,
-            "equivalence": self.equivalence,
+            "equivalence": self.equivalence, "environment": self.environment,
         }
 
     @classmethod
@@ -91,7 +94,9 @@ class CampaignResults:
                    str(data.get("code_version", "")),
                    tuple(dict(c) for c in data.get("candidates") or ()),
                    str(data.get("code_fingerprint", "")), data.get("sources"),
-                   data.get("comparisons"), data.get("equivalence"))
+                   data.get("comparisons"), data.get("equivalence"),
+                   data.get("environment") if isinstance(data.get("environment"), dict)
+                   else None)
 
     def save(self, path: str | Path) -> None:
         """Write results.json atomically (a temp file renamed into place)."""

@@ -73,3 +73,23 @@ def evidence(project: Path, tmp_path: Path) -> Path:
     copy = tmp_path / "project"
     shutil.copytree(project, copy)
     return copy / "out"
+
+
+@pytest.fixture(scope="module")
+def released(project: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The project's candidate released (a first release): the baseline of later gates."""
+    from assure.gate.release import release
+
+    out = tmp_path_factory.mktemp("released") / "releases"
+    return release("policies/tiny", project / "out", out, root=project, first_release=True)
+
+
+def rerun_as(project: Path, root: Path, name: str) -> Path:
+    """The project's campaign run again under another name: the same runs, another
+    results.json (so not the released evidence itself)."""
+    shutil.copytree(project, root)
+    shutil.rmtree(root / "out")
+    cfg = yaml.safe_load((root / "campaign.yaml").read_text())
+    (root / "campaign.yaml").write_text(yaml.safe_dump({**cfg, "name": name}))
+    run_campaign(root / "campaign.yaml", out=root / "out")
+    return root / "out"

@@ -14,7 +14,7 @@ from assure.errors import CheckFailed, InputError
 from assure.gate import run_gate
 from assure.gate.release import release
 
-from .conftest import write_project
+from .conftest import rerun_as, write_project
 
 
 def _gate(evidence: Path, **kw):
@@ -26,7 +26,7 @@ def test_good_evidence_passes_and_releases_with_its_candidate(evidence):
     assert result.passed, (result.failed, result.missing, result.forged, result.stale)
     assert result.candidate == "policies/tiny@mask+rta"
     target = release("policies/tiny", evidence, evidence.parent / "releases",
-                     root=evidence.parent)
+                     root=evidence.parent, first_release=True)
     record = json.loads((target / "release.json").read_text())
     assert record["candidate"]["shield"] == "mask+rta"
     assert record["requirements"] == {"REQ-G1": "holds", "REQ-G2": "holds"}
@@ -97,34 +97,37 @@ def test_kind_8_a_policy_that_is_not_a_candidate_is_not_released(evidence):
     other = evidence.parent / "policies" / "other"
     shutil.copytree(evidence.parent / "policies" / "tiny", other)
     with pytest.raises(CheckFailed, match="not a candidate"):
-        release("policies/other", evidence, evidence.parent / "releases", root=evidence.parent)
+        release("policies/other", evidence, evidence.parent / "releases", root=evidence.parent,
+                first_release=True)
     with pytest.raises(CheckFailed, match="not a candidate"):
         release("policies/tiny@mask", evidence, evidence.parent / "releases",
-                root=evidence.parent)
+                root=evidence.parent, first_release=True)
 
 
 def test_kind_9_a_clearly_worse_candidate_fails_against_the_released_baseline(
-        project, tmp_path, mlp_policy):
+        released, tmp_path, mlp_policy):
     # The same policy with a step limit too short to arrive: far fewer successes.
     root = tmp_path / "worse"
     run_campaign(write_project(root, mlp_policy, max_steps=4), out=root / "out")
-    result = run_gate(root / "out", baseline_dir=project / "out", root=root)
+    result = run_gate(root / "out", baseline_dir=released, root=root)
     assert not result.passed
     assert any("inferior" in r for r in result.regressions)
 
 
-def test_kind_10_a_baseline_run_the_candidate_lacks_fails_as_missing(project, tmp_path,
+def test_kind_10_a_baseline_run_the_candidate_lacks_fails_as_missing(released, tmp_path,
                                                                        mlp_policy):
     root = tmp_path / "nosuite"
     cfg = write_project(root, mlp_policy, suites=[])
     run_campaign(cfg, out=root / "out")
-    result = run_gate(root / "out", baseline_dir=project / "out", root=root)
+    result = run_gate(root / "out", baseline_dir=released, root=root)
     assert not result.passed
     assert any("candidate did not" in r for r in result.regressions)
 
 
-def test_the_released_model_compared_with_itself_passes(evidence, project):
-    result = _gate(evidence, baseline_dir=project / "out")
+def test_the_released_model_evaluated_again_passes_against_its_release(project, released,
+                                                                       tmp_path):
+    again = rerun_as(project, tmp_path / "again", "gate-e2e-again")
+    result = _gate(again, baseline_dir=released)
     assert result.passed, result.regressions
     assert result.baseline.comparisons and all(c.passes for c in result.baseline.comparisons)
     assert {c.method for c in result.baseline.comparisons} == {"paired-newcombe"}
@@ -144,7 +147,7 @@ def test_bad_evidence_folders_are_input_errors(evidence, mangle):
 
 
 def test_a_baseline_that_is_not_evidence_and_an_unknown_candidate_are_input_errors(evidence):
-    with pytest.raises(InputError, match="--baseline"):
+    with pytest.raises(InputError, match="--baseline .*not a release folder"):
         _gate(evidence, baseline_dir=evidence.parent / "policies")
     with pytest.raises(InputError, match="not a candidate"):
         _gate(evidence, candidate="policies/nope")
@@ -174,5 +177,5 @@ def test_kind_11_with_a_signing_key_an_unsigned_policy_is_refused(evidence, monk
     signed = _gate(evidence)
     assert signed.passed, signed.forged
     target = release("policies/tiny", evidence, evidence.parent / "releases",
-                     root=evidence.parent)
+                     root=evidence.parent, first_release=True)
     assert json.loads((target / "release.json").read_text())["signed_by"]

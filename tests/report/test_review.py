@@ -48,9 +48,15 @@ def test_a_line_every_tenth_of_the_work_units():
         + ["evaluate: done, 200 work units"])
 
 
-def test_the_diff_is_the_gates_own_comparison(reviewed, released):
-    diff = release_diff(reviewed.out, released.out, reviewed.root)
-    gate = run_gate(reviewed.out, baseline_dir=released.out, root=reviewed.root)
+def test_the_diff_is_the_gates_own_comparison(reviewed, released, tmp_path):
+    from assure.gate.release import release
+
+    target = release("policies/tiny", released.out, tmp_path / "releases", root=released.root,
+                     first_release=True)  # the gate's baseline is a release
+    diff = release_diff(reviewed.out, target, reviewed.root)
+    of_evidence = release_diff(reviewed.out, released.out, reviewed.root)  # no gate: no release
+    assert [c.runs for c in of_evidence.candidates] == [c.runs for c in diff.candidates]
+    gate = run_gate(reviewed.out, baseline_dir=target, root=reviewed.root)
     (cand,) = diff.candidates
     assert cand.gate == "fail" and not gate.passed
     shown = {r.key: r.comparison for r in cand.runs if r.comparison is not None}
