@@ -14,7 +14,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("errors", "layers"),
     ("limits",),
     ("inputs", "strict_json"),
-    ("fileio", "outputs", "fingerprint", "backends", "data"),
+    ("fileio", "outputs", "fingerprint", "environment", "backends", "data"),
     ("world",),
     ("navigators",),
     ("shield", "examples"),

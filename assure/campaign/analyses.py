@@ -32,8 +32,13 @@ def distinctness(ctx: CampaignContext, suites: list[PreparedSuite]) -> Found:
     The training sets are those of every evaluated policy (its folder's training_set.json,
     so every candidate's) and any the config lists besides.
     """
+    from assure.distinct.spec import SPEC_NAME, check_bound
+
     root, names = ctx.root, training_specs(ctx)
     specs = [root / p for p in names if (root / p).is_file()]
+    for spec in specs:  # a policy's own set must be the one it was trained on (even cached)
+        if spec.name == SPEC_NAME and (spec.parent / "manifest.json").is_file():
+            check_bound(spec.parent)
     notes = tuple(f"distinctness: no training-set spec at {p}; skipped"
                   for p in names if not (root / p).is_file())
     if not specs:

@@ -44,7 +44,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def run_sign_evidence(args: argparse.Namespace) -> int:
-    from assure.gate.proof import sign_evidence
+    from assure.gate.sign import sign_evidence
 
     path = sign_evidence(args.evidence, args.root, args.key_file)
     print(f"signed {args.evidence}: {path}")

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from assure.errors import InputError
+from assure.fileio import sha256_file
 from assure.inputs import read_json
 from assure.world.sampling import CHUNK, LayoutStream, SamplerSpec
 
@@ -78,6 +79,8 @@ def read_training_spec(spec: str | os.PathLike[str] | dict[str, Any]) -> Trainin
     path = Path(spec)
     if path.is_dir():
         path = path / SPEC_NAME
+    if path.name == SPEC_NAME and (path.parent / "manifest.json").is_file():
+        check_bound(path.parent)  # a policy's own set: the one it was trained on, or refused
     if not path.exists():
         raise InputError(f"{path}: no such file; give a {SPEC_NAME} or a suite")
     data = read_json(path, "training spec")
@@ -154,3 +157,35 @@ def _recipes(data: dict[str, Any], where: str) -> tuple[dict[str, Any], ...]:
     if not isinstance(recipes, list) or not recipes:
         raise InputError(f"{where}: field 'recipes' must be a non-empty list")
     return expand_recipes(recipes, f"{where}: recipes")
+
+
+# The training set is bound to the weights: ``assure train`` records, in the manifest it
+# writes last (and which ``assure sign-policy`` signs), the sha256 of the training_set.json
+# it wrote and the layout streams it lists; a policy's training set is read only through
+# check_bound, so a set copied from another policy, or edited, is refused, not "held".
+RECORD_KEY = "training_set"
+"""The manifest's key of the record: ``{"sha256": ..., "streams": [...]}``."""
+
+
+def check_bound(folder: str | Path) -> Path:
+    """``folder/training_set.json`` once it is the set the manifest recorded; InputError
+    naming the difference otherwise."""
+    folder = Path(folder)
+    manifest = read_json(folder / "manifest.json", "policy manifest")
+    record = manifest.get(RECORD_KEY) if isinstance(manifest, dict) else None
+    spec = folder / SPEC_NAME
+    if not isinstance(record, dict) or not isinstance(record.get("sha256"), str):
+        raise InputError(f"{folder / 'manifest.json'}: no {RECORD_KEY} record (the training "
+                         "set the weights were trained on); re-train the policy or add the "
+                         "record (docs/evidence.md, 'Training set')")
+    digest = sha256_file(spec)
+    if digest != record["sha256"]:
+        raise InputError(f"{spec}: not the training set this policy was trained on (its "
+                         f"manifest recorded sha256 {record['sha256'][:12]} at training "
+                         "time); restore the policy's own training_set.json")
+    lessons = read_json(spec, "training-set spec").get("lessons")
+    if lessons != record.get("streams"):
+        raise InputError(f"{folder / 'manifest.json'}: its {RECORD_KEY} streams differ from "
+                         f"{spec}'s lessons; the manifest was edited: re-train the policy")
+    return spec
+

@@ -89,8 +89,7 @@ def _copies(path: Path, record: dict[str, Any]) -> list[str]:
 def _rederived(path: Path, record: dict[str, Any], evidence: CampaignEvidence,
                results: CampaignResults, cand: Candidate) -> list[str]:
     """The baseline's verdicts as the gate would give them, against what it claims."""
-    from assure.gate.decision import _disagreements
-    from assure.gate.integrity import forged_results
+    from assure.gate.integrity import disagreements, forged_results
 
     where = path / EVIDENCE
     found = forged_results(where, evidence, results)
@@ -103,7 +102,7 @@ def _rederived(path: Path, record: dict[str, Any], evidence: CampaignEvidence,
     again = judge_candidates(load_requirements(where / "requirements.yaml"), results.to_dict(),
                              cands, evidence.results_sha256, evidence.code_fingerprint,
                              created=evidence.primary.created)
-    found = _disagreements(evidence, again)
+    found = disagreements(evidence, again)
     case = again.case(cand.name)
     if case is None:
         found.append(f"{RECORD} names candidate {cand.name}, which its evidence does not hold")

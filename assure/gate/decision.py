@@ -14,14 +14,14 @@ from assure.errors import InputError
 from assure.fileio import input_path
 from assure.gate.baseline import BaselineVerdict, compare_with_baseline
 from assure.gate.baseline_release import BaselineRelease, check_not_own
-from assure.gate.integrity import forged_results, stale_inputs
+from assure.gate.integrity import disagreements, forged_results, stale_inputs
 from assure.gate.proof import prove
 from assure.gate.recheck import RecheckOptions, RecheckReport
 from assure.results.campaign_results import CampaignResults
 from assure.results.candidate import Candidate
 from assure.safety import load_evidence, load_requirements, signing
 from assure.safety.case import judge_candidates
-from assure.safety.evidence import CampaignEvidence, EvidenceSet, RequirementVerdict
+from assure.safety.evidence import CampaignEvidence, EvidenceSet
 
 
 @dataclass(frozen=True)
@@ -128,7 +128,7 @@ def run_gate(
     root = Path(root)
     forged = forged_results(folder.path, folder.evidence, folder.results)
     rederived = _rederive(folder, root)
-    forged += _disagreements(folder.evidence, rederived) + _unsigned(root / cand.policy)
+    forged += disagreements(folder.evidence, rederived) + _unsigned(root / cand.policy)
     stale = stale_inputs(folder.path, root, folder.results.inputs,
                          folder.evidence.code_fingerprint, folder.results.environment)
     case = rederived.case(cand.name)
@@ -176,28 +176,3 @@ def _rederive(folder: EvidenceFolder, root: Path) -> CampaignEvidence:
     old = folder.evidence
     return judge_candidates(load_requirements(path), folder.results.to_dict(), cands,
                             old.results_sha256, old.code_fingerprint, created=old.primary.created)
-
-
-def _disagreements(shown: CampaignEvidence, rederived: CampaignEvidence) -> list[str]:
-    """Where evidence.json says other than what the results give, by candidate and requirement."""
-    if shown.to_dict() == rederived.to_dict():
-        return []
-    found = []
-    for new in rederived.cases:
-        name = new.candidate["name"] if new.candidate else "every run"
-        old = shown.case(name) if new.candidate else shown.primary
-        if old is None:
-            found.append(f"evidence.json: no case for candidate {name}; the evidence was edited")
-            continue
-        for req in new.requirements:
-            was = old.get(req.id)
-            if was is None or _req(was) != _req(req):
-                said = was.verdict if was else "nothing"
-                found.append(f"evidence.json: {req.id} for {name} says {said}; re-derived from "
-                             f"results.json: {req.verdict}; the evidence was edited")
-    return found or ["evidence.json: differs from the evidence re-derived from results.json; "
-                     "the evidence was edited"]
-
-
-def _req(r: RequirementVerdict) -> tuple:
-    return (r.verdict, r.required, r.statement, [i.to_dict() for i in r.items])

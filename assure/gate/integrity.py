@@ -20,7 +20,7 @@ from assure.fingerprint import code_fingerprint
 from assure.limits import SAFE_NAME
 from assure.results.campaign_results import CampaignResults
 from assure.results.records import RunRecord
-from assure.safety.evidence import CampaignEvidence
+from assure.safety.evidence import CampaignEvidence, RequirementVerdict
 
 SUITE_PREFIX, PLUGIN_PREFIX = "suite:", "plugin:"
 
@@ -107,3 +107,28 @@ def _inside(path: Path, base: Path) -> Path:
         raise InputError(f"{path}: lies outside {base} (the project root, the evidence "
                          "folder or the package); the gate reads nothing else")
     return path
+
+
+def disagreements(shown: CampaignEvidence, rederived: CampaignEvidence) -> list[str]:
+    """Where evidence.json says other than what the results give, by candidate and requirement."""
+    if shown.to_dict() == rederived.to_dict():
+        return []
+    found = []
+    for new in rederived.cases:
+        name = new.candidate["name"] if new.candidate else "every run"
+        old = shown.case(name) if new.candidate else shown.primary
+        if old is None:
+            found.append(f"evidence.json: no case for candidate {name}; the evidence was edited")
+            continue
+        for req in new.requirements:
+            was = old.get(req.id)
+            if was is None or _req(was) != _req(req):
+                said = was.verdict if was else "nothing"
+                found.append(f"evidence.json: {req.id} for {name} says {said}; re-derived from "
+                             f"results.json: {req.verdict}; the evidence was edited")
+    return found or ["evidence.json: differs from the evidence re-derived from results.json; "
+                     "the evidence was edited"]
+
+
+def _req(r: RequirementVerdict) -> tuple:
+    return (r.verdict, r.required, r.statement, [i.to_dict() for i in r.items])

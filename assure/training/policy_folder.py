@@ -95,6 +95,7 @@ def write_artifact(
         "lessons": lessons,
     }
     atomic_write_json(folder / "training_set.json", training_set)
+    bound = training_record(folder)  # the set these weights are trained on, in the manifest
     policy.set_training_mode(False)
     # Evaluate the plain network as the loader will rebuild it (never the training mask).
     plain = build_policy(options.algo, network_dict(options))
@@ -128,5 +129,16 @@ def write_artifact(
         "command": command,
         "resumed": resumed,
         "evaluation": {"seed": RELEASE_SEED, "episodes": eval_episodes, "rows": evaluation},
+        "training_set": bound,
     }
     return write_manifest(folder, manifest)
+
+
+def training_record(folder: Path) -> dict[str, Any]:
+    """The manifest's ``training_set`` record: the sha256 of ``training_set.json`` and the
+    layout streams it lists (assure.distinct.spec.check_bound reads the set through it)."""
+    from assure.inputs import read_json
+
+    path = Path(folder) / "training_set.json"
+    return {"sha256": sha256_file(path),
+            "streams": read_json(path, "training-set spec")["lessons"]}

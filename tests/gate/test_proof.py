@@ -188,7 +188,7 @@ def test_signed_evidence_verifies_and_may_skip_re_execution(evidence, tmp_path, 
 
 
 def test_with_a_trusted_key_unsigned_and_mis_signed_evidence_is_refused(evidence, tmp_path):
-    from assure.gate.proof import sign_evidence
+    from assure.gate.sign import sign_evidence
 
     private, public = _keys(tmp_path)
     unsigned = _gate(evidence, trusted_key=str(public))
