@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from pathlib import Path
 
 from assure.campaign.run import run_campaign
 from assure.report.text_tables import format_tables
@@ -22,8 +23,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--candidate", action="append", default=None, metavar="DIR[@SHIELD]",
                    help="a candidate to judge (repeatable; replaces the config's candidates; "
                    "the shield defaults to mask+rta)")
-    p.add_argument("--baseline", default=None, metavar="DIR",
-                   help="the released model's evidence folder: the report and summary.md "
+    p.add_argument("--baseline", default=None, metavar="RELEASE",
+                   help="the release (or the released model's evidence folder): the report "
+                   "and summary.md "
                    "open with what changed since (as assure gate --baseline judges it)")
     p.set_defaults(run=run)
 
@@ -87,8 +89,10 @@ class _Bars:
 def run(args: argparse.Namespace) -> int:
     if args.baseline is not None:
         from assure.gate.decision import EvidenceFolder
+        from assure.gate.release_diff import evidence_of
 
-        EvidenceFolder.read(args.baseline, "--baseline")  # refused now, not after the work
+        # refused now, not after the work; a release is read through its evidence copy
+        EvidenceFolder.read(evidence_of(Path(args.baseline)), "--baseline")
     outcome = run_campaign(args.config, quick=args.quick, out=args.out,
                            backend=args.backend, workers=args.workers,
                            progress=progress_reporter(), candidates=args.candidate,

@@ -115,7 +115,7 @@ def release_diff(evidence_dir: str | Path, baseline_dir: str | Path,
     Raises InputError when either folder is not campaign evidence.
     """
     now = EvidenceFolder.read(evidence_dir)
-    then = EvidenceFolder.read(_evidence_of(Path(baseline_dir)), "--baseline")
+    then = EvidenceFolder.read(evidence_of(Path(baseline_dir)), "--baseline")
     cands = [Candidate.from_dict(c) for c in now.results.candidates]
     return ReleaseDiff(
         baseline=display_path(baseline_dir, root),
@@ -128,7 +128,7 @@ def release_diff(evidence_dir: str | Path, baseline_dir: str | Path,
     )
 
 
-def _evidence_of(baseline: Path) -> Path:
+def evidence_of(baseline: Path) -> Path:
     """A release folder's evidence copy (assure.gate.baseline_release), else the folder."""
     return baseline / EVIDENCE if (baseline / RECORD).is_file() else baseline
 

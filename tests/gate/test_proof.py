@@ -220,3 +220,45 @@ def test_stale_evidence_is_not_signed(evidence, tmp_path, run_cli):
                   "--root", str(evidence.parent))
     assert bad.code == 1 and "refusing to sign" in bad.err
     assert not (evidence / "evidence.sig.json").exists()
+
+
+def test_the_gate_reads_no_input_outside_the_root_and_the_evidence(evidence, tmp_path):
+    secret = tmp_path / "secret.txt"
+    secret.write_text("not the gate's to read")
+    data = json.loads((evidence / "results.json").read_text())
+    data["inputs"] = {"../secret.txt": "0" * 64, str(secret): "0" * 64,
+                      "/proc/self/mem": "0" * 64, "suite:../../x": "0" * 64}
+    for name in list(data["inputs"]):
+        one = {**data, "inputs": {name: "0" * 64}}
+        _rejudge(evidence, one)
+        result = _gate(evidence)
+        assert not result.passed and len(result.stale) == 1, result.stale
+        assert "outside" in result.stale[0] or "not a plain name" in result.stale[0]
+        assert "0" * 12 not in result.stale[0].split("recorded")[-1]
+
+
+def test_hashing_stops_at_the_first_changed_input(evidence):
+    for name in ("edge.json", "requirements.yaml"):
+        path = evidence.parent / name
+        path.write_text(path.read_text() + "\n")
+    stale = [s for s in _gate(evidence).stale if s.startswith("input")]
+    assert len(stale) == 1
+
+
+def test_hashing_is_bounded_and_refuses_special_files(tmp_path):
+    import os
+
+    import pytest
+
+    from assure.errors import InputError
+    from assure.limits import MAX_HASHED_BYTES
+
+    sparse = tmp_path / "sparse.bin"
+    with open(sparse, "wb") as handle:
+        handle.truncate(MAX_HASHED_BYTES + 1)
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    for path, why in ((sparse, "limit"), (fifo, "not a regular file"),
+                      (Path("/proc/self/mem"), "cannot read")):
+        with pytest.raises(InputError, match=why):
+            sha256_file(path)
