@@ -135,7 +135,8 @@ def recheck(units: list[Any], results: CampaignResults, required_runs: set[str],
     for unit in units:
         by_run.setdefault(unit_label(unit), []).append(unit)
     must = [rng.choice(by_run[label]) for label in sorted(required_runs) if label in by_run]
-    rest = [u for u in units if u not in set(must)]
+    chosen = {id(u) for u in must}
+    rest = [u for u in units if id(u) not in chosen]
     rng.shuffle(rest)
     records, start, found = _records(results), time.monotonic(), []
     for unit in must:

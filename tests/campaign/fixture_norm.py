@@ -8,9 +8,10 @@ from typing import Any
 
 import assure
 
-VOLATILE = {"created", "code_version", "code_fingerprint", "results_sha256"}
+VOLATILE = {"created", "code_version", "code_fingerprint", "results_sha256", "environment"}
 """Keys whose values change from run to run or commit to commit, not with the evidence
-(results.json's sha256 covers machine paths; its normalised content is compared instead)."""
+(results.json's sha256 covers machine paths; its normalised content is compared instead;
+the environment record names the machine's interpreter and package versions)."""
 
 def normalised(path: Path, root: Path, drop: set[str] = VOLATILE) -> Any:
     """The JSON at ``path`` with machine paths replaced and volatile keys dropped."""

@@ -20,7 +20,9 @@ requirements file's hash changed. The runs that were there before are unchanged.
 structural change that alters any result or verdict shows up here; a deliberate one
 rewrites the expected files and says why. The results contract (issue 22) moved the types
 into assure/results/ and added one thing only: results.json's ``format`` marker, checked
-apart here; the rest of both files is as it was.
+apart here; the rest of both files is as it was. Evidence that proves itself (issue 24)
+added results.json's ``environment`` (the machine's interpreter and package versions, left
+out of the comparison like the code fingerprint); nothing else changed.
 """
 
 import json

@@ -38,7 +38,11 @@ def test_a_training_set_copied_from_another_policy_is_refused(mlp_policy, lstm_p
     shutil.copy(lstm_policy / "training_set.json", folder / "training_set.json")
     with pytest.raises(InputError, match="not the training set this policy was trained on"):
         read_training_spec(folder)
-    bad = run_cli("distinct", "--train", str(folder), "--test", str(folder / "x.json"))
+    from assure.world.sampling import sample_layouts
+    from assure.world.suite import save_suite
+
+    save_suite(tmp_path / "test.json", sample_layouts((12, 12), 10, 3, 1).layouts())
+    bad = run_cli("distinct", "--train", str(folder), "--test", str(tmp_path / "test.json"))
     assert bad.code == 2 and "not the training set" in bad.err
 
 
