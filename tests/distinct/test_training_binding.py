@@ -67,6 +67,11 @@ def test_the_campaign_refuses_a_candidate_with_a_copied_training_set(mlp_policy,
 
     root = tmp_path / "project"
     config = write_project(root, mlp_policy)
-    shutil.copy(lstm_policy / "training_set.json", root / "policies" / "tiny" / SPEC_NAME)
+    tiny = root / "policies" / "tiny"
+    shutil.copy(lstm_policy / "training_set.json", tiny / SPEC_NAME)
+    # As a forger would: the manifest's file list re-hashed, so the policy still loads.
+    manifest = json.loads((tiny / "manifest.json").read_text())
+    manifest["files"][SPEC_NAME] = sha256_file(tiny / SPEC_NAME)
+    (tiny / "manifest.json").write_text(json.dumps(manifest))
     with pytest.raises(InputError, match="not the training set this policy was trained on"):
         run_campaign(config, out=root / "out")
