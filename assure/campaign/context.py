@@ -11,6 +11,7 @@ from typing import Any
 
 from assure.campaign.config import CampaignConfig
 from assure.campaign.store import ResultStore
+from assure.environment import environment_fingerprint
 from assure.fingerprint import code_fingerprint
 from assure.results.candidate import Candidate
 from assure.safety import default_ffa_path, default_requirements_path
@@ -52,8 +53,10 @@ class CampaignContext:
         return found
 
     def meta_key(self, phase: str, inputs: Any) -> str:
-        """The store's key of a phase result: the phase, the code and the inputs' hash."""
-        text = json.dumps([phase, code_fingerprint(), inputs], sort_keys=True, default=str)
+        """The store's key of a phase result: the phase, the code, the environment and the
+        inputs' hash."""
+        made_by = [code_fingerprint(), environment_fingerprint()]
+        text = json.dumps([phase, *made_by, inputs], sort_keys=True, default=str)
         return f"{phase}:{hashlib.sha256(text.encode()).hexdigest()}"
 
     @property

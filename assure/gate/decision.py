@@ -14,12 +14,15 @@ from assure.errors import InputError
 from assure.fileio import input_path, sha256_file
 from assure.gate import ledger as ledgers
 from assure.gate.baseline import BaselineVerdict, compare_with_baseline
-from assure.gate.integrity import forged_results, stale_inputs
+from assure.gate.baseline_release import BaselineRelease, check_not_own
+from assure.gate.integrity import disagreements, forged_results, stale_inputs
+from assure.gate.proof import prove
+from assure.gate.recheck import RecheckOptions, RecheckReport
 from assure.results.campaign_results import CampaignResults
 from assure.results.candidate import Candidate
-from assure.safety import load_evidence, load_requirements
+from assure.safety import load_evidence, load_requirements, signing
 from assure.safety.case import judge_candidates
-from assure.safety.evidence import CampaignEvidence, EvidenceSet, RequirementVerdict
+from assure.safety.evidence import CampaignEvidence, EvidenceSet
 
 
 @dataclass(frozen=True)
@@ -45,6 +48,10 @@ class GateResult:
     attempt: int = 1
     """Which attempt of its release line this is (the ledger's count; 1 without a ledger):
     every level was divided by it (assure.gate.ledger)."""
+    recheck: RecheckReport | None = None
+    """What the gate re-executed (None: skipped, see ``notes``)."""
+    notes: list[str] = field(default_factory=list)
+    """What the gate did besides judging: signature checked, re-execution skipped and why."""
 
     @property
     def regressions(self) -> list[str]:
@@ -107,47 +114,62 @@ class EvidenceFolder:
 def run_gate(
     evidence_dir: str | Path, candidate: str | None = None,
     baseline_dir: str | Path | None = None, root: str | Path = ".",
-    baseline_candidate: str | None = None, ledger: str | Path | None = None,
+    recheck: RecheckOptions | None = None, trusted_key: str | None = None,
+    ledger: str | Path | None = None,
 ) -> GateResult:
-    """Judge one candidate of a campaign's evidence; with a baseline, also against it.
+    """Judge one candidate of a campaign's evidence; with a baseline release (the folder
+    ``assure release`` made, assure.gate.baseline_release), also against it.
 
-    ``ledger``: the releases folder whose ledger counts the release line's attempts; the
-    m-th attempt is judged at every level divided by m and recorded (assure.gate.ledger)."""
+    ``recheck``: how much to re-execute (assure.gate.recheck); ``trusted_key``: the runner's
+    public key file (else ``ASSURE_EVIDENCE_PUBLIC_KEY_FILE``): with one, the evidence must
+    carry its valid signature (assure.safety.signing). ``ledger``: the releases folder whose
+    ledger counts the release line's attempts; the m-th attempt is judged at every level
+    divided by m and recorded (assure.gate.ledger).
+    """
     folder = EvidenceFolder.read(evidence_dir)
     _check_release_stream(folder)
     cand = folder.candidate(candidate)
-    base = EvidenceFolder.read(baseline_dir, "--baseline") if baseline_dir else None
+    base = BaselineRelease.read(baseline_dir, signing.trusted_key(trusted_key)) \
+        if baseline_dir else None
+    if base is not None:
+        check_not_own(base, folder.evidence)
     root = Path(root)
     forged = forged_results(folder.path, folder.evidence, folder.results)
     rederived = _rederive(folder, root)
-    forged += _disagreements(folder.evidence, rederived) + _unsigned(root / cand.policy)
+    forged += disagreements(folder.evidence, rederived) + _unsigned(root / cand.policy)
     stale = stale_inputs(folder.path, root, folder.results.inputs,
-                         folder.evidence.code_fingerprint)
+                         folder.evidence.code_fingerprint, folder.results.environment)
     attempt = _attempt(folder, cand, base)
     m = 1 if ledger is None else ledgers.attempt_number(Path(ledger), attempt)
     case = (rederived if m == 1 else _rederive(folder, root, m)).case(cand.name)
     if case is None:  # judge_candidates makes a case for every candidate the results name
         raise InputError(f"{folder.path}: no case for candidate {cand.name} could be derived; "
                          "re-run the campaign")
+    proof = prove(folder.path, root, folder.results, case, recheck or RecheckOptions(),
+                  trusted_key, skip=bool(forged or stale))
+    forged += proof.forged
     versus = None
     if base is not None:
-        versus = compare_with_baseline(folder.results, cand, base.results,
-                                       base.candidate(baseline_candidate, "--baseline-candidate"),
-                                       alpha_divisor=m)
+        forged += base.problems
+        if base.results is not None and base.candidate is not None and not base.problems:
+            versus = compare_with_baseline(folder.results, cand, base.results, base.candidate,
+                                           alpha_divisor=m)
     failed = [r.id for r in case.requirements if r.required and r.verdict == "fails"]
     missing = [r.id for r in case.requirements if r.required and r.verdict == "no-evidence"]
     result = GateResult(cand.name, case, folder.evidence, failed, missing, forged, stale, versus,
-                        m)
+                        m, proof.recheck, proof.notes)
     if ledger is not None:
         alpha = float((folder.results.comparisons or {}).get("alpha", 0.05))
         ledgers.record(Path(ledger), attempt, passed=result.passed, level=alpha / m)
     return result
 
 
-def _attempt(folder: EvidenceFolder, cand: Candidate, base: EvidenceFolder | None
+def _attempt(folder: EvidenceFolder, cand: Candidate, base: BaselineRelease | None
              ) -> ledgers.Attempt:
-    """This gating as a ledger entry: its line is the baseline's results (or ``first``)."""
-    line = base.evidence.results_sha256 if base is not None else "first"
+    """This gating as a ledger entry: its line is the baseline release's results (or
+    ``first``)."""
+    line = str(base.record.get("results_sha256", base.path.name)) if base is not None \
+        else "first"
     return ledgers.Attempt(line, cand.name, folder.evidence.results_sha256,
                            sha256_file(folder.path / "evidence.json"))
 
@@ -192,28 +214,3 @@ def _rederive(folder: EvidenceFolder, root: Path, attempt: int = 1) -> CampaignE
     reqs = ledgers.corrected(load_requirements(path), attempt)
     return judge_candidates(reqs, folder.results.to_dict(), cands,
                             old.results_sha256, old.code_fingerprint, created=old.primary.created)
-
-
-def _disagreements(shown: CampaignEvidence, rederived: CampaignEvidence) -> list[str]:
-    """Where evidence.json says other than what the results give, by candidate and requirement."""
-    if shown.to_dict() == rederived.to_dict():
-        return []
-    found = []
-    for new in rederived.cases:
-        name = new.candidate["name"] if new.candidate else "every run"
-        old = shown.case(name) if new.candidate else shown.primary
-        if old is None:
-            found.append(f"evidence.json: no case for candidate {name}; the evidence was edited")
-            continue
-        for req in new.requirements:
-            was = old.get(req.id)
-            if was is None or _req(was) != _req(req):
-                said = was.verdict if was else "nothing"
-                found.append(f"evidence.json: {req.id} for {name} says {said}; re-derived from "
-                             f"results.json: {req.verdict}; the evidence was edited")
-    return found or ["evidence.json: differs from the evidence re-derived from results.json; "
-                     "the evidence was edited"]
-
-
-def _req(r: RequirementVerdict) -> tuple:
-    return (r.verdict, r.required, r.statement, [i.to_dict() for i in r.items])

@@ -53,6 +53,9 @@ class CampaignResults:
     stream: dict[str, Any] | None = None
     """Which stream of layouts and draws made the results: ``name`` (release or
     development) and the seeds of both; None in results written before streams existed."""
+    environment: dict[str, Any] | None = None
+    """The interpreter, platform and dependency versions that made every result
+    (assure.environment); the gate refuses evidence from another environment than its own."""
 
     def coverage_section(self) -> CoverageSection | None:
         """The coverage section, typed (None when the campaign had no coverage phase)."""
@@ -69,6 +72,7 @@ class CampaignResults:
             "candidates": list(self.candidates), "code_fingerprint": self.code_fingerprint,
             "sources": self.sources, "comparisons": self.comparisons,
             "equivalence": self.equivalence, "stream": self.stream,
+            "environment": self.environment,
         }
 
     @classmethod
@@ -93,7 +97,9 @@ class CampaignResults:
                    str(data.get("code_version", "")),
                    tuple(dict(c) for c in data.get("candidates") or ()),
                    str(data.get("code_fingerprint", "")), data.get("sources"),
-                   data.get("comparisons"), data.get("equivalence"), data.get("stream"))
+                   data.get("comparisons"), data.get("equivalence"), data.get("stream"),
+                   data.get("environment") if isinstance(data.get("environment"), dict)
+                   else None)
 
     def save(self, path: str | Path) -> None:
         """Write results.json atomically (a temp file renamed into place)."""

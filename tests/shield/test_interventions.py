@@ -9,7 +9,6 @@ from assure.shield.interventions import InterventionLog
 from assure.world.batch import LayoutBatch
 from assure.world.layout import Layout
 
-
 _WALL = [[x, 1] for x in range(5)]
 
 
