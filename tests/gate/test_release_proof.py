@@ -9,6 +9,7 @@ import pytest
 import assure.gate.release as release_module
 from assure.errors import CheckFailed, InputError
 from assure.gate import run_gate
+from assure.gate.ledger import LEDGER_NAME
 from assure.gate.release import release
 
 from .conftest import rerun_as
@@ -85,7 +86,8 @@ def test_a_policy_swapped_between_gate_and_copy_is_not_released(evidence, monkey
     out = evidence.parent / "releases"
     with pytest.raises(CheckFailed, match="changed after the gate: nothing released"):
         release("policies/tiny", evidence, out, root=evidence.parent, first_release=True)
-    assert not out.exists() or not any(out.iterdir())
+    # Only the ledger's record of the attempt (assure.gate.ledger) may be there: no release.
+    assert not out.exists() or {p.name for p in out.iterdir()} <= {LEDGER_NAME}
 
 
 @pytest.mark.parametrize("kind", ["hidden", "symlink"])
