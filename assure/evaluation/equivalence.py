@@ -78,9 +78,9 @@ class _Lockstep(Navigator):
                 self.artifact.reset_state(state[1], index, view))
 
     def distribution(self, view: View, state: Any) -> tuple[np.ndarray, Any]:
+        shared = _as_arrays(state[0])  # before the reference steps it (it may, in place)
         p_ref, s_ref = self.reference.distribution(view, state[0])
         p_own, s_art = self.artifact.distribution(view, state[1])
-        shared = _as_arrays(state[0])
         p_art = p_own if shared is None else self.artifact.distribution(view, shared)[0]
         rows = view.active if view.active is not None else slice(None)
         if np.size(p_ref[rows]):
@@ -94,10 +94,11 @@ def _gap(a: np.ndarray, b: np.ndarray) -> float:
 
 
 def _as_arrays(state: Any) -> tuple[np.ndarray, ...] | None:
-    """An LSTM memory (tuple of tensors) as float32 arrays, the form ONNX takes; else None."""
+    """A copy of an LSTM memory (tuple of tensors) as float32 arrays, the form ONNX takes;
+    else None."""
     if not isinstance(state, tuple) or not state or not all(hasattr(s, "shape") for s in state):
         return None
-    return tuple(np.asarray(s, dtype=np.float32) for s in state)
+    return tuple(np.array(s, dtype=np.float32) for s in state)
 
 
 def compare_navigators(reference: str, artifact: str, options: EquivalenceOptions

@@ -70,12 +70,17 @@ def choose(probs: np.ndarray, deterministic: bool, rng: np.random.Generator) -> 
 def choose_with(probs: np.ndarray, deterministic: bool, u: np.ndarray) -> np.ndarray:
     """:func:`choose` with its uniform numbers given (one per row)."""
     total = probs.sum(axis=1)
+    moves = total > 0
+    actions = np.full(len(probs), HALT)
+    # Only rows with a move: finished episodes' rows (all zero) are most rows late in a batch.
+    rows = np.flatnonzero(moves) if not moves.all() else slice(None)
+    p = probs[rows]
     if deterministic:
-        actions = probs.argmax(axis=1)
+        actions[rows] = p.argmax(axis=1)
     else:
-        cdf = np.cumsum(probs, axis=1) / np.where(total > 0, total, 1.0)[:, None]
-        actions = np.minimum((cdf < u[:, None]).sum(axis=1), 3)
-    return np.where(total > 0, actions, HALT)
+        cdf = np.cumsum(p, axis=1) / total[rows][:, None]
+        actions[rows] = np.minimum((cdf < u[rows][:, None]).sum(axis=1), 3)
+    return actions
 
 
 def uniform_over(mask: np.ndarray) -> np.ndarray:

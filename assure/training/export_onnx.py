@@ -13,7 +13,7 @@ from __future__ import annotations
 import io
 import json
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -148,7 +148,8 @@ def _probe_gap(torch_nav: PolicyNavigator, data: bytes, out: Path) -> float:
         path.write_bytes(data)
         onnx_nav = load_onnx_navigator(path)
     world = GridBatch(probe_layouts())
-    view = world.view()
+    # Every row, finished episodes' too (active=None): the navigator skips finished rows.
+    view = replace(world.view(), active=None)
     s_t, s_o = torch_nav.initial_state(len(world), view), onnx_nav.initial_state(len(world), view)
     gap = 0.0
     for _ in range(8):
@@ -156,7 +157,7 @@ def _probe_gap(torch_nav: PolicyNavigator, data: bytes, out: Path) -> float:
         p_o, s_o = onnx_nav.distribution(view, s_o)
         gap = max(gap, float(np.abs(p_t - p_o).max()))
         world.step(p_t.argmax(axis=1))
-        view = world.view()
+        view = replace(world.view(), active=None)
     if gap > EXPORT_TOLERANCE:
         raise IntegrityError(f"{out}: the exported graph differs from the policy by {gap:.3g} "
                              f"(> {EXPORT_TOLERANCE}) on the probe; not written: report it")

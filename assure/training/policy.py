@@ -11,6 +11,7 @@ from stable_baselines3.common.policies import ActorCriticPolicy
 
 from assure.errors import InputError
 from assure.navigators.base import Navigator
+from assure.training.actor import Actor, rows_for
 from assure.world.env import ACTION_SPACE, OBSERVATION_SPACE
 from assure.world.gridbatch import View
 
@@ -49,7 +50,11 @@ class PolicyNavigator(Navigator):
     """A trained policy, run batched; its own move probabilities, LSTM state per episode.
 
     The recurrent state is a pair of tensors (layers, B, hidden); ``reset_state`` zeroes
-    the columns of restarted episodes, as the policy's own episode-start reset does.
+    the columns of restarted episodes, as the policy's own episode-start reset does. Only
+    the running episodes' rows (``view.active``) are computed: a finished episode's row is
+    all zero (its move is never flown) and its memory stays as it was. ``distribution``
+    updates the memory it is given in place (as the shields update their wrapped state):
+    a caller that needs the old memory copies it first.
     """
 
     stochastic = True
@@ -58,6 +63,8 @@ class PolicyNavigator(Navigator):
         self.policy = policy
         self.name = name
         self.recurrent = isinstance(policy, RecurrentActorCriticPolicy)
+        self.actor = Actor(policy)
+        self._obs = np.empty((0, 6), dtype=np.float32)
 
     def initial_state(self, n: int, view: View) -> Any:
         if not self.recurrent:
@@ -76,13 +83,42 @@ class PolicyNavigator(Navigator):
         return state
 
     def distribution(self, view: View, state: Any) -> tuple[np.ndarray, Any]:
-        policy = self.policy
-        with th.no_grad():
-            obs = th.as_tensor(view.obs, dtype=th.float32)
-            features = policy.extract_features(obs, policy.pi_features_extractor)
-            if self.recurrent:
-                out, state = policy.lstm_actor(features.unsqueeze(0), state)
-                features = out.squeeze(0)
-            logits = policy.action_net(policy.mlp_extractor.forward_actor(features))
-            probs = th.softmax(logits, dim=-1).double().numpy()
+        n = view.obs.shape[0]
+        probs = np.zeros((n, 4))
+        active = view.active
+        rows = None if active is None or active.all() else rows_for(active)
+        if rows is not None and rows.size == 0:
+            return probs, state
+        obs = th.from_numpy(self._gather(view.obs, rows))
+        index = None if rows is None else th.from_numpy(rows)
+        memory = None
+        if self.recurrent:
+            memory = state if index is None else \
+                (state[0].index_select(1, index), state[1].index_select(1, index))
+        p, memory = self.actor.probabilities(obs, memory)
+        if index is None:
+            probs[:] = p.numpy()
+            return probs, memory
+        keep = active[rows]  # the running rows, not those padding the batch
+        if not keep.all():
+            mine = th.from_numpy(np.flatnonzero(keep))
+            rows, index, p = rows[keep], index[mine], p[mine]
+            memory = memory and (memory[0].index_select(1, mine),
+                                 memory[1].index_select(1, mine))
+        probs[rows] = p.numpy()
+        if self.recurrent:  # in place: a copy of the whole memory per step cost 10%
+            state[0].index_copy_(1, index, memory[0])
+            state[1].index_copy_(1, index, memory[1])
         return probs, state
+
+    def _gather(self, obs: np.ndarray, rows: np.ndarray | None) -> np.ndarray:
+        """The rows' float32 observations, in a buffer reused from step to step."""
+        n = obs.shape[0] if rows is None else rows.size
+        if n > self._obs.shape[0]:
+            self._obs = np.empty((max(n, 2 * self._obs.shape[0]), 6), dtype=np.float32)
+        out = self._obs[:n]
+        if rows is None:
+            np.copyto(out, obs, casting="same_kind")
+        else:
+            np.take(np.asarray(obs, dtype=np.float32), rows, axis=0, out=out)
+        return out

@@ -81,7 +81,8 @@ class _Wavefront:
 
 def shortest_lengths(blocked: np.ndarray, start: np.ndarray, goal: np.ndarray) -> np.ndarray:
     """Optimal path length start->goal per grid (UNREACHABLE where unsolvable)."""
-    dist = distance_fields(blocked, goal)
+    # Each grid's wave may stop at its start: the start's distance is exact by then.
+    dist = distance_fields(blocked, goal, until=start)
     return dist[np.arange(blocked.shape[0]), start[:, 0], start[:, 1]]
 
 

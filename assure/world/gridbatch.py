@@ -51,9 +51,14 @@ class View:
         return self.obs[:, :4] > 0.5
 
 
-def observation(padded: np.ndarray, pos: np.ndarray, goal: np.ndarray) -> np.ndarray:
-    """Observations from a border-padded obstacle grid (off-grid counts as blocked)."""
-    rows = np.arange(pos.shape[0])[:, None]
+def observation(
+    padded: np.ndarray, pos: np.ndarray, goal: np.ndarray, grids: np.ndarray | None = None
+) -> np.ndarray:
+    """Observations from a border-padded obstacle grid (off-grid counts as blocked).
+
+    ``grids``: which of ``padded``'s grids each row of ``pos`` and ``goal`` is on (default:
+    row i on grid i)."""
+    rows = (np.arange(pos.shape[0]) if grids is None else grids)[:, None]
     nb = pos[:, None, :] + MOVES[None, :, :] + 1
     obs = np.empty((pos.shape[0], 6), dtype=np.float32)
     obs[:, :4] = padded[rows, nb[..., 0], nb[..., 1]]
@@ -82,6 +87,7 @@ class GridBatch:
         self.steps = np.zeros(n, dtype=np.int64)
         self.returns = np.zeros(n, dtype=np.float64)
         self.outcome = np.zeros(n, dtype=np.int8)
+        self._obs = np.zeros((n, 6), dtype=np.float32)
         self.labels = list(layouts.labels)
         self.load(np.arange(n), layouts)
 
@@ -109,9 +115,16 @@ class GridBatch:
         self.outcome[index] = RUNNING
         for i, label in zip(np.atleast_1d(index), layouts.labels, strict=True):
             self.labels[int(i)] = label
+        self._refresh(np.atleast_1d(index))
+
+    def _refresh(self, rows: np.ndarray) -> None:
+        """Recompute the kept observations of ``rows`` (those whose drone moved or was
+        loaded): a drone that stays put sees what it saw, so the rest stay as they are."""
+        if rows.size:
+            self._obs[rows] = observation(self.padded, self.pos[rows], self.goal[rows], rows)
 
     def observe(self) -> np.ndarray:
-        return observation(self.padded, self.pos, self.goal)
+        return self._obs.copy()
 
     def view(self) -> View:
         return View(self.observe(), self.pos.copy(), self.goal.copy(), self.size, ~self.done)
@@ -119,29 +132,35 @@ class GridBatch:
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Apply one action per episode; returns (rewards, terminated, truncated).
 
-        Only episodes running before the call move, earn reward or end.
+        Only episodes running before the call move, earn reward or end (the work is done
+        on their rows alone: late in a batch most episodes have ended).
         """
-        actions = np.asarray(actions, dtype=np.int64)
-        active = ~self.done
-        halt = active & (actions == HALT)
-        hover = active & (actions == HOVER)
-        moving = active & ~halt & ~hover
+        n = len(self)
+        rewards, terminated, truncated = np.zeros(n), np.zeros(n, bool), np.zeros(n, bool)
+        live = np.flatnonzero(~self.done)
+        if live.size == 0:
+            return rewards, terminated, truncated
+        actions = np.asarray(actions, dtype=np.int64)[live]
+        halt, hover = actions == HALT, actions == HOVER
+        moving = ~halt & ~hover
         # A hover is a step the drone spends in place: it pays and counts like a move.
         spent = moving | hover
-        rewards = np.where(spent, self.penalty, 0.0)
-        target = self.pos + MOVES[np.where(moving, actions, 0) % 4]
-        hit = moving & self.padded[np.arange(len(self)), target[:, 0] + 1, target[:, 1] + 1]
+        reward = np.where(spent, self.penalty, 0.0)
+        target = self.pos[live] + MOVES[np.where(moving, actions, 0) % 4]
+        hit = moving & self.padded[live, target[:, 0] + 1, target[:, 1] + 1]
         go = moving & ~hit
-        self.pos[go] = target[go]
-        self.steps[spent] += 1
-        arrived = go & (self.pos == self.goal).all(axis=1)
-        rewards[arrived] += 1.0
-        rewards[hit] -= 1.0
-        self.returns += rewards
-        self.outcome[arrived] = SUCCESS
-        self.outcome[hit] = COLLISION
-        self.outcome[halt] = HALTED
-        truncated = spent & ~arrived & ~hit & (self.steps >= self.max_steps)
-        self.outcome[truncated] = TIMEOUT
-        terminated = arrived | hit | halt
+        moved = live[go]
+        self.pos[moved] = target[go]
+        self._refresh(moved)
+        self.steps[live[spent]] += 1
+        arrived = go & (target == self.goal[live]).all(axis=1)
+        reward[arrived] += 1.0
+        reward[hit] -= 1.0
+        self.returns[live] += reward
+        self.outcome[live[arrived]] = SUCCESS
+        self.outcome[live[hit]] = COLLISION
+        self.outcome[live[halt]] = HALTED
+        cut = spent & ~arrived & ~hit & (self.steps[live] >= self.max_steps)
+        self.outcome[live[cut]] = TIMEOUT
+        rewards[live], terminated[live], truncated[live] = reward, arrived | hit | halt, cut
         return rewards, terminated, truncated
