@@ -94,7 +94,8 @@ def split(
 
 def execute(unit: Unit) -> dict[str, np.ndarray]:
     """Evaluate one unit; a pure function of the unit (safe in any process)."""
-    navigator = build_navigator(unit.navigator_path, unit.shield, risk_options(unit.risk))
+    navigator = build_navigator(unit.navigator_path, unit.shield, risk_options(unit.risk),
+                                reuse=True)
     disturbance, _ = build_disturbance(unit.fault)
     kw = {"deterministic": unit.deterministic, "max_steps": unit.max_steps,
           "disturbance": disturbance}

@@ -29,6 +29,7 @@ BASELINES: dict[str, Callable[[], Navigator]] = {
 
 PolicyLoader = Callable[[Path], Navigator]
 _policy_loaders: list[PolicyLoader] = []
+_policy_verifiers: list[Callable[[Path], object]] = []
 """Loaders of policy folders, registered by the package that writes them (assure.training
 registers its own on import): navigators/ sits below training/ and never imports it."""
 ONNX_SUFFIX = ".onnx"
@@ -80,10 +81,30 @@ def navigator_source(name: str, root: Path) -> tuple[str, str] | None:
     return None
 
 
-def register_policy_loader(loader: PolicyLoader) -> None:
-    """Make ``loader(path)`` the way policy folders (a ``manifest.json``) are loaded."""
+def register_policy_loader(loader: PolicyLoader,
+                           verify: Callable[[Path], object] | None = None) -> None:
+    """Make ``loader(path)`` the way policy folders (a ``manifest.json``) are loaded, and
+    ``verify(path)`` the way their files are checked without loading them (IntegrityError
+    if tampered: :func:`content_sha256` runs it)."""
     if loader not in _policy_loaders:
         _policy_loaders.append(loader)
+    if verify is not None and verify not in _policy_verifiers:
+        _policy_verifiers.append(verify)
+
+
+def content_sha256(name: str) -> str | None:
+    """sha256 of what fixes a learned navigator's moves, its files checked as a load checks
+    them (IntegrityError if tampered); None for baselines, plugins, and policy folders
+    when no verifier is registered."""
+    path = Path(name)
+    if path.suffix == ONNX_SUFFIX and path.is_file():
+        return sha256_file(path)
+    if name in BASELINES or plugins.resolve(name) is not None:
+        return None
+    if not (path / "manifest.json").is_file() or not _policy_verifiers:
+        return None
+    _policy_verifiers[-1](path)
+    return sha256_file(path / "manifest.json")
 
 
 def load_policy_folder(path: Path) -> Navigator:

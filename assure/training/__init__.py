@@ -18,4 +18,11 @@ def _load_policy_folder(path: Path) -> Navigator:
     return load_navigator(path)
 
 
-register_policy_loader(_load_policy_folder)
+def _verify_policy_folder(path: Path) -> None:
+    """A policy folder's files checked as a load checks them, without building the network."""
+    from assure.training.artifact import verify_folder
+
+    verify_folder(path)
+
+
+register_policy_loader(_load_policy_folder, _verify_policy_folder)

@@ -108,12 +108,19 @@ def read_weights(path: Path) -> dict[str, th.Tensor]:
         raise IntegrityError(f"{path}: unreadable safetensors ({exc}); re-export") from None
 
 
-def load_policy(folder: str | Path) -> tuple[th.nn.Module, dict[str, Any]]:
-    """The verified policy network and its manifest."""
-    folder = Path(folder)
+def verify_folder(folder: Path) -> dict[str, Any]:
+    """The manifest, once the folder passes every check but the network's (signature when
+    keyed, every file's sha256, no unlisted file); IntegrityError if not."""
     manifest = read_manifest(folder)
     trust.verify_if_keyed(folder)
     verify_files(folder, manifest)
+    return manifest
+
+
+def load_policy(folder: str | Path) -> tuple[th.nn.Module, dict[str, Any]]:
+    """The verified policy network and its manifest."""
+    folder = Path(folder)
+    manifest = verify_folder(folder)
     try:
         policy = build_policy(manifest["algorithm"], manifest["network"])
     except (KeyError, TypeError, ValueError) as exc:
