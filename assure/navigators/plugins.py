@@ -23,6 +23,7 @@ import importlib
 import inspect
 import os
 import re
+from functools import cache
 from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Any
@@ -43,8 +44,13 @@ def is_plugin_spec(name: str) -> bool:
     return bool(SPEC.match(name))
 
 
+@cache
 def registered() -> dict[str, str]:
-    """Entry-point name -> ``module:Class`` for every installed plugin navigator."""
+    """Entry-point name -> ``module:Class`` for every installed plugin navigator.
+
+    Read once per process: reading every installed package's metadata took about 0.1 s,
+    and a campaign asked at every navigator name and every work unit (docs/benchmarks.md,
+    "Campaign profile")."""
     return {ep.name: ep.value for ep in entry_points(group=GROUP)}
 
 
