@@ -39,14 +39,19 @@ class CampaignContext:
         A finished, unchanged campaign then re-runs no phase; a changed input or new code
         re-runs exactly the phases that read it.
         """
-        made_by = [code_fingerprint(), environment_fingerprint()]
-        text = json.dumps([phase, *made_by, inputs], sort_keys=True, default=str)
-        key = f"{phase}:{hashlib.sha256(text.encode()).hexdigest()}"
+        key = self.meta_key(phase, inputs)
         found = self.store.get_meta(key)
         if found is None:
             found = compute()
             self.store.put_meta(key, found)
         return found
+
+    def meta_key(self, phase: str, inputs: Any) -> str:
+        """The store's key of a phase result: the phase, the code, the environment and the
+        inputs' hash."""
+        made_by = [code_fingerprint(), environment_fingerprint()]
+        text = json.dumps([phase, *made_by, inputs], sort_keys=True, default=str)
+        return f"{phase}:{hashlib.sha256(text.encode()).hexdigest()}"
 
     @property
     def ffa_path(self) -> Path:

@@ -14,6 +14,7 @@ from assure.campaign.plan import (
     paper_seed,
     prepared_from_file,
 )
+from assure.fileio import sha256_file
 from assure.world.layout import Layout
 from assure.world.sampling import sample_layouts
 from assure.world.suite import load_suite, save_suite
@@ -31,14 +32,37 @@ def prepare_suites(ctx: CampaignContext) -> Suites:
     """Generate or read each suite, write the evaluated copy under out/suites/."""
     prepared, tags = [], {}
     for entry in ctx.cfg.suites:
-        layouts = _suite_layouts(entry.generate, entry.file, ctx.root)
-        if ctx.quick:
-            layouts = spread(layouts, ctx.cfg.quick.suite_limit)
         path = ctx.out_dir / "suites" / f"{entry.name}.json"
-        save_suite(path, layouts)
+        key = ctx.meta_key("suite", _suite_inputs(ctx, entry.name, entry.generate, entry.file))
+        layouts = _written_before(ctx, key, path)
+        if layouts is None:
+            layouts = _suite_layouts(entry.generate, entry.file, ctx.root)
+            if ctx.quick:
+                layouts = spread(layouts, ctx.cfg.quick.suite_limit)
+            save_suite(path, layouts)
+            ctx.store.put_meta(key, sha256_file(path))
         prepared.append(prepared_from_file(entry.name, path, len(layouts)))
         tags[entry.name] = {lay.label: lay.tags for lay in layouts}
     return Suites(prepared, tags)
+
+
+def _suite_inputs(ctx: CampaignContext, name: str, generate: str | None, file: str | None
+                  ) -> list[object]:
+    """What fixes a suite's evaluated copy: its source's content and the quick mode's cut
+    (the code is in the key besides)."""
+    source = ctx.root / str(generate if generate is not None else file)
+    digest = sha256_file(source) if source.is_file() else None
+    return [name, "generate" if generate is not None else "file", digest, ctx.quick,
+            ctx.cfg.quick.suite_limit if ctx.quick else None]
+
+
+def _written_before(ctx: CampaignContext, key: str, path: Path) -> list[Layout] | None:
+    """The suite this campaign wrote at ``path`` from the same inputs and code, if the file
+    is still the one it wrote (a resumed campaign need not generate it again), else None."""
+    written = ctx.store.get_meta(key)
+    if written is None or not path.is_file() or sha256_file(path) != written:
+        return None
+    return load_suite(path)
 
 
 def spread(layouts: list[Layout], limit: int) -> list[Layout]:
