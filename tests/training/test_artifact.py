@@ -65,7 +65,10 @@ def test_navigator_gives_the_policys_own_distribution(lstm_policy: Path) -> None
         with th.no_grad():
             obs = th.as_tensor(view.obs)
             dist, sb3_state = policy.get_distribution(obs, sb3_state, starts)
-        np.testing.assert_allclose(probs, dist.distribution.probs.numpy(), atol=1e-6)
+        # Running episodes: the policy's own; finished ones are never flown (all zero).
+        live = view.active
+        np.testing.assert_allclose(probs[live], dist.distribution.probs.numpy()[live], atol=1e-6)
+        assert (probs[~live] == 0).all()
         starts = th.zeros(4)
         if t == 5:  # restart episode 2: the navigator's reset must match SB3's reset
             state = nav.reset_state(state, np.array([2]), view)
