@@ -1,7 +1,7 @@
 """Where a campaign's time goes: per phase, per kind of work unit, and the top functions.
 
     python benchmarks/campaign_profile.py [--config scenarios/campaign.yaml] [--scale 0.25]
-        [--top 25] [--no-profile]
+        [--top 25] [--no-profile] [--quick]
 
 Runs the config in this process on one worker (so cProfile sees every unit) with the
 paper's and the fault study's episode counts multiplied by ``--scale`` (a reduced default
@@ -76,7 +76,8 @@ class Timer:
         return run
 
 
-def run_once(config: Path, out: Path, profile: bool) -> tuple[float, Timer, pstats.Stats | None]:
+def run_once(config: Path, out: Path, profile: bool, quick: bool = False
+             ) -> tuple[float, Timer, pstats.Stats | None]:
     timer = Timer()
     original = campaign_run.execute
     campaign_run.execute = timer.timed_execute(original)
@@ -86,7 +87,7 @@ def run_once(config: Path, out: Path, profile: bool) -> tuple[float, Timer, psta
         if profiler:
             profiler.enable()
         campaign_run.run_campaign(config, out=out, workers=1, backend="local",
-                                  progress=timer.progress)
+                                  progress=timer.progress, quick=quick)
     finally:
         if profiler:
             profiler.disable()
@@ -124,12 +125,13 @@ def main() -> None:
                         help="multiplies the paper's and the fault study's episodes")
     parser.add_argument("--top", type=int, default=25)
     parser.add_argument("--no-profile", action="store_true", help="phase and unit times only")
+    parser.add_argument("--quick", action="store_true", help="the config's --quick mode")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         config = reduced_config(args.config, args.scale, Path(tmp))
         out = Path(tmp) / "out"
         for title in ("from an empty folder", "again on the finished store"):
-            wall, timer, stats = run_once(config, out, not args.no_profile)
+            wall, timer, stats = run_once(config, out, not args.no_profile, args.quick)
             show(f"{title} (scale {args.scale})", wall, timer, stats, args.top)
     sys.stdout.flush()
 
