@@ -25,6 +25,7 @@ COMMAND_MODULES = (
     "assure.commands.safety",
     "assure.commands.sign",
     "assure.commands.export",
+    "assure.commands.estimate",
 )
 
 

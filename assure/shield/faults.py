@@ -24,6 +24,11 @@ Each model implements ``assure.evaluation.runner.Disturbance``:
 
 A spec combines them: ``"sensor-miss=0.05,wind=0.1"``. ``None``, ``""`` and ``"none"``
 mean no fault.
+
+The models whose randomness is one Bernoulli event per site and step (all but the two
+Gaussian ones) split a step into ``sites`` (where an event would change something) and
+``apply`` (the step given the events): ``assure.rare`` draws those events at another rate
+and weights the episode by the likelihood ratio (docs/rare.md).
 """
 
 from __future__ import annotations
@@ -31,6 +36,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -52,24 +58,61 @@ class _Fault:
         return actions
 
 
-def _misread(view: View, rng: np.random.Generator, p: float, reading: float) -> View:
-    """Each obstacle reading replaced by ``reading`` with probability ``p`` (one draw per
-    neighbour and step, so a miss model and a phantom model of one seed draw alike)."""
+class EventFault(_Fault):
+    """A model driven by Bernoulli events at rate ``p``, one per site and step.
+
+    ``sites`` is where an event changes something (elsewhere it is a no-op), ``apply`` the
+    step given the events; the nominal step draws them at ``p`` (one draw per site, so a
+    miss model and a phantom model of one seed draw alike).
+    """
+
+    p: float
+    on_actions = False
+    """Whether the model perturbs the executed actions (else the view)."""
+
+    def sites(self, view: View, actions: np.ndarray | None = None) -> np.ndarray:
+        """Bool array, one entry per event draw: where an event would change the step."""
+        raise NotImplementedError
+
+    def apply(self, view: View, actions: np.ndarray | None, events: np.ndarray,
+              rng: np.random.Generator) -> Any:
+        """The view (or, ``on_actions``, the executed actions) given the step's events."""
+        raise NotImplementedError
+
+    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+        if self.on_actions:
+            return view
+        return self.apply(view, None, rng.random(self.sites(view).shape) < self.p, rng)
+
+    def perturb_actions(
+        self, actions: np.ndarray, view: View, rng: np.random.Generator
+    ) -> np.ndarray:
+        if not self.on_actions:
+            return actions
+        events = rng.random(self.sites(view, actions).shape) < self.p
+        return self.apply(view, actions, events, rng)
+
+
+def _misread(view: View, events: np.ndarray, reading: float) -> View:
+    """Each obstacle reading replaced by ``reading`` where an event happened."""
     obs = view.obs.copy()
-    hit = rng.random((obs.shape[0], 4)) < p
-    obs[:, :4] = np.where(hit, reading, obs[:, :4])
+    obs[:, :4] = np.where(events, reading, obs[:, :4])
     return dataclasses.replace(view, obs=obs)
 
 
 @dataclass(frozen=True)
-class SensorMiss(_Fault):
+class SensorMiss(EventFault):
     """Obstacle-sensor false negatives."""
 
     p: float
     """Probability that a blocked neighbour reads free, per neighbour and step."""
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
-        return _misread(view, rng, self.p, 0.0)
+    def sites(self, view: View, actions: np.ndarray | None = None) -> np.ndarray:
+        return view.obs[:, :4] != 0.0
+
+    def apply(self, view: View, actions: np.ndarray | None, events: np.ndarray,
+              rng: np.random.Generator) -> Any:
+        return _misread(view, events, 0.0)
 
 
 @dataclass(frozen=True)
@@ -91,29 +134,40 @@ class GPSNoise(_Fault):
 
 
 @dataclass(frozen=True)
-class Wind(_Fault):
+class Wind(EventFault):
     """Gusts that push a move sideways."""
 
     q: float
     """Probability that an executed move is displaced to a side direction."""
+    on_actions = True
 
-    def perturb_actions(
-        self, actions: np.ndarray, view: View, rng: np.random.Generator
-    ) -> np.ndarray:
-        gust = (rng.random(actions.shape[0]) < self.q) & (actions < HALT)
+    @property
+    def p(self) -> float:  # the event rate under the name every event model uses
+        return self.q
+
+    def sites(self, view: View, actions: np.ndarray | None = None) -> np.ndarray:
+        return actions < HALT
+
+    def apply(self, view: View, actions: np.ndarray | None, events: np.ndarray,
+              rng: np.random.Generator) -> Any:
+        # The side is a fair coin drawn for every drone: never tilted, weight 1.
         side = np.where(rng.random(actions.shape[0]) < 0.5, 1, 3)
-        return np.where(gust, (actions + side) % 4, actions)
+        return np.where(events & (actions < HALT), (actions + side) % 4, actions)
 
 
 @dataclass(frozen=True)
-class Phantom(_Fault):
+class Phantom(EventFault):
     """Obstacle-sensor false positives (phantom obstacles)."""
 
     p: float
     """Probability that a free neighbour reads blocked, per neighbour and step."""
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
-        return _misread(view, rng, self.p, 1.0)
+    def sites(self, view: View, actions: np.ndarray | None = None) -> np.ndarray:
+        return view.obs[:, :4] != 1.0
+
+    def apply(self, view: View, actions: np.ndarray | None, events: np.ndarray,
+              rng: np.random.Generator) -> Any:
+        return _misread(view, events, 1.0)
 
 
 BURST_STEPS = 4
@@ -133,7 +187,7 @@ class _Memory:
         return self.value
 
 
-class _Stateful(_Fault):
+class _Stateful(EventFault):
     memory: _Memory
 
     def start(self, n: int) -> None:
@@ -149,10 +203,13 @@ class SensorBurst(_Stateful):
     """Probability per step that a working sensor fails for BURST_STEPS steps."""
     memory: _Memory = field(default_factory=_Memory, compare=False, repr=False)
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+    def sites(self, view: View, actions: np.ndarray | None = None) -> np.ndarray:
+        return self.memory.get((view.obs.shape[0],), 0) == 0  # a burst starts only if none runs
+
+    def apply(self, view: View, actions: np.ndarray | None, events: np.ndarray,
+              rng: np.random.Generator) -> Any:
         left = self.memory.get((view.obs.shape[0],), 0)
-        start = (left == 0) & (rng.random(len(left)) < self.p)
-        left[start] = BURST_STEPS
+        left[(left == 0) & events] = BURST_STEPS
         failed = left > 0
         left[failed] -= 1
         obs = view.obs.copy()
@@ -176,16 +233,19 @@ class AnomalyNoise(_Fault):
 
 
 @dataclass(frozen=True)
-class AnomalyDropout(_Fault):
+class AnomalyDropout(EventFault):
     """Anomaly readings lost: dx, dy read 0, 0."""
 
     p: float
     """Probability per step that the reading drops out."""
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+    def sites(self, view: View, actions: np.ndarray | None = None) -> np.ndarray:
+        return (view.obs[:, 4:] != 0.0).any(axis=1)
+
+    def apply(self, view: View, actions: np.ndarray | None, events: np.ndarray,
+              rng: np.random.Generator) -> Any:
         obs = view.obs.copy()
-        lost = rng.random(obs.shape[0]) < self.p
-        obs[lost, 4:] = 0.0
+        obs[events, 4:] = 0.0
         return dataclasses.replace(view, obs=obs)
 
 
@@ -197,11 +257,14 @@ class AnomalyStuck(_Stateful):
     """Probability per step that the drone gets its previous reading again."""
     memory: _Memory = field(default_factory=_Memory, compare=False, repr=False)
 
-    def perturb_view(self, view: View, rng: np.random.Generator) -> View:
+    def sites(self, view: View, actions: np.ndarray | None = None) -> np.ndarray:
+        return np.ones(view.obs.shape[0], dtype=bool)  # every step (cheap, and exact)
+
+    def apply(self, view: View, actions: np.ndarray | None, events: np.ndarray,
+              rng: np.random.Generator) -> Any:
         last = self.memory.get((view.obs.shape[0], 2), view.obs[:, 4:])
-        stuck = rng.random(len(last)) < self.p
         obs = view.obs.copy()
-        obs[stuck, 4:] = last[stuck]
+        obs[events, 4:] = last[events]
         last[:] = obs[:, 4:]
         return dataclasses.replace(view, obs=obs)
 

@@ -1,0 +1,1 @@
+"""Rare failure probabilities: importance sampling over fault events (docs/rare.md)."""
