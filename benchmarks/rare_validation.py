@@ -19,6 +19,7 @@ import time
 from assure.evaluation.build import build_navigator
 from assure.rare.estimate import RareOptions, estimate_rare
 from assure.rare.events import FailureEvent
+from assure.rare.proposal import Mixture
 from assure.rare.sampler import Setting, WeightedSampler
 from assure.safety.stats import interval
 from assure.shield.faults import parse_faults
@@ -35,7 +36,7 @@ def setting(fault: str) -> Setting:
 def monte_carlo(s: Setting, n: int, seed: int) -> tuple[int, float]:
     """Failures in n nominal episodes (the seed's stream) and the seconds it took."""
     t0 = time.perf_counter()
-    batch = WeightedSampler(s, seed).run(s.nominal(), n)
+    batch = WeightedSampler(s, seed).run(Mixture.single(s.nominal(), s.nominal()), n)
     return int(batch.failed.sum()), time.perf_counter() - t0
 
 
@@ -68,13 +69,15 @@ def main() -> None:
             held += inside
             z = (r.estimate - p_mc) / math.hypot(r.std_error, se_mc)
             print(f"  seed {seed}: IS {r.estimate:.3g} [{r.interval[0]:.3g}, "
-                  f"{r.interval[1]:.3g}] ESS {r.ess:.0f} q={_rates(r.proposal)} "
+                  f"{r.interval[1]:.3g}] ESS {r.ess:.0f} top {_rates(r.proposal)} "
                   f"holds MC: {'yes' if inside else 'no'}  z {z:+.2f}  ({secs:.0f} s)")
     print(f"\nIS intervals holding the MC estimate: {held} of {total}")
 
 
-def _rates(rates: dict[str, float]) -> str:
-    return ",".join(f"{k}={v:.3g}" for k, v in rates.items())
+def _rates(proposal: dict) -> str:
+    """The mixture's most probable component."""
+    top = max(proposal["components"], key=lambda c: c["weight"])
+    return ",".join(f"{k}={v:.3g}" for k, v in top["rates"].items()) + f" ({top['weight']:.0%})"
 
 
 if __name__ == "__main__":

@@ -95,14 +95,18 @@ def run(args: argparse.Namespace) -> int:
 
 def text(r: RareEstimate) -> str:
     """The estimate in a few lines."""
-    rates = ", ".join(f"{k}={v:.3g} (nominal {r.nominal[k]:g})" for k, v in r.proposal.items())
+    parts = sorted(r.proposal["components"], key=lambda c: -c["weight"])
+    rates = "; ".join(", ".join(f"{k}={v:.3g}" for k, v in c["rates"].items())
+                      + f" ({c['weight']:.0%})" for c in parts[:3])
+    nominal = ", ".join(f"{k}={v:g}" for k, v in r.nominal.items())
     lines = [f"P({r.event}) = {r.estimate:.3g} (std error {r.std_error:.2g})"]
     if r.interval:
         lines.append(f"  {r.confidence:.0%} CLT interval [{r.interval[0]:.3g}, "
                      f"{r.interval[1]:.3g}], one-sided upper bound {r.upper:.3g}")
     lines += [f"  ESS {r.ess:.1f} of {r.failures} failures in {r.episodes} episodes "
               f"(+{r.adapt_episodes} adapting); mean weight {r.weight_mean:.3f}",
-              f"  proposal {rates}"]
+              f"  proposal: {len(parts)} component(s) over nominal {nominal}; "
+              f"largest {rates}"]
     if r.degenerate is None:
         lines.append(f"  one episode here is worth {r.mc_episodes_per_episode:.3g} plain "
                      "Monte-Carlo episodes")

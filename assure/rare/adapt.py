@@ -1,53 +1,48 @@
-"""Adaptive choice of the proposal rates, for Bernoulli event rates (Rubinstein and
-Kroese, "The Cross-Entropy Method", 2004: the cross-entropy and the variance-minimisation
-updates).
+"""Adapting the proposal: the mixture's component probabilities that minimise the variance.
 
-Each stage flies episodes under the current proposal ``q``. With too few failures the rates
-grow (at least doubled, and at least to one expected event per episode over all models),
-so a failure too rare to see at nominal rates is reached in a few stages. With enough, the
-next rates minimise the estimated second moment of the estimator, ``E_p[I w_q']`` =
-``mean(I w_q w_q')`` over every stage's episodes so far, each with the ratio ``w_q`` of the
-rates it was flown at (each episode's ratio under any other rate
-follows from its counts of events and draws), searched within a factor of 4 of ``q`` (the
-estimate is only trusted near where it was sampled), from the cross-entropy rate (the
-weighted share of events among the failing episodes' draws). Minimising the variance, not
-the cross-entropy, matters here: the cross-entropy rate of a failure that needs one event
-in a short episode is high, and the weights then swing with the episode's length. The
-stages only choose the proposal; the estimate uses fresh episodes under the final one.
+A pilot flies the ladder (``proposal.Mixture.ladder``) with equal probabilities. Every
+pilot episode's ratio under any other choice of probabilities ``lambda`` follows from its
+counts, so the estimator's second moment under ``lambda``, ``E_p[I w_lambda]``, is
+estimated by ``mean(I w_pilot w_lambda)`` over the pilot; the probabilities minimising it
+(a convex problem: He and Owen, "Optimal mixture weights in multiple importance sampling",
+2014) are searched with every component kept at no less than a tenth of its equal share
+and the nominal one at no less than 5% (so no region the pilot missed loses its cover, and
+every weight stays at most 20). The estimate itself uses fresh episodes under the adapted
+mixture. Too few pilot failures leave the probabilities equal.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy.optimize import minimize
-from scipy.special import logsumexp
+from scipy.special import logsumexp, softmax
 
+from assure.rare.proposal import Mixture
 from assure.rare.sampler import WeightedBatch, WeightedSampler
 
 
 @dataclass(frozen=True)
-class CrossEntropyOptions:
+class AdaptOptions:
     """How the proposal is adapted."""
 
     episodes: int
-    """Episodes spent on adaptation in all (split evenly over the stages)."""
-    stages: int = 4
-    """Adaptation stages."""
-    min_failures: int = 3
-    """Failures a stage needs for the update (fewer: the rates grow)."""
-    trust: float = 4.0
-    """A stage moves each rate by at most this factor."""
-    max_rate: float = 0.5
-    """Highest proposal rate of any fault model."""
+    """Pilot episodes."""
+    min_failures: int = 10
+    """Pilot failures needed to adapt (fewer: equal probabilities)."""
+    floor: float = 0.5
+    """Each component's least probability, as a share of the equal one."""
+    defensive: float = 0.05
+    """The nominal component's least probability."""
 
 
 @dataclass(frozen=True)
 class Stage:
-    """One adaptation stage, for the record."""
+    """The pilot, for the record."""
 
-    proposal: dict[str, float]
+    proposal: dict[str, Any]
     episodes: int
     failures: int
 
@@ -56,62 +51,37 @@ class Stage:
                 "failures": self.failures}
 
 
-def adapt(sampler: WeightedSampler, opts: CrossEntropyOptions) -> tuple[dict[str, float],
-                                                                           list[Stage]]:
-    """The proposal after the stages, and what each stage flew."""
-    nominal = sampler.setting.nominal()
-    proposal = dict(nominal)
-    stages: list[Stage] = []
-    per_stage = opts.episodes // opts.stages if opts.stages else 0
-    flown: list[WeightedBatch] = []
-    for _ in range(opts.stages if per_stage else 0):
-        flown.append(sampler.run(proposal, per_stage))
-        stages.append(Stage(dict(proposal), per_stage, int(flown[-1].failed.sum())))
-        proposal = _next(proposal, nominal, flown, opts)
-    return proposal, stages
+def adapt(sampler: WeightedSampler, opts: AdaptOptions) -> tuple[Mixture, list[Stage]]:
+    """The adapted mixture and the pilot that chose it."""
+    mix = Mixture.ladder(sampler.setting.nominal())
+    if opts.episodes < 1:
+        return mix, []
+    pilot = sampler.run(mix, opts.episodes)
+    stages = [Stage(mix.to_dict(), opts.episodes, int(pilot.failed.sum()))]
+    if pilot.failed.sum() < opts.min_failures:
+        return mix, stages
+    return mix.with_weights(_min_second_moment(mix, pilot, opts)), stages
 
 
-def _next(proposal: dict[str, float], nominal: dict[str, float], flown: list[WeightedBatch],
-          opts: CrossEntropyOptions) -> dict[str, float]:
-    # Every stage's episodes estimate the same second moment under their own weights.
-    batch = WeightedBatch(*(np.concatenate(col) for col in zip(
-        *((b.failed, b.log_weight, b.events, b.sites) for b in flown), strict=True)))
-    names = list(proposal)
-    q = np.array([proposal[k] for k in names])
-    p = np.array([nominal[k] for k in names])
-    if flown[-1].failed.sum() >= opts.min_failures:
-        lo = np.maximum(q / opts.trust, p / 100.0)
-        hi = np.minimum(q * opts.trust, opts.max_rate)
-        start = np.clip(_cross_entropy(q, flown[-1]), lo, hi)
-        new = _min_second_moment(p, start, lo, hi, batch)
-    else:
-        mean_sites = np.maximum(flown[-1].sites.mean(axis=0), 1.0)
-        new = np.maximum(2.0 * q, 1.0 / (len(names) * mean_sites))
-    # Keep rates inside (0, 1): a rate of 0 (or 1) would weight its draws by infinity.
-    new = np.clip(new, p / 100.0, opts.max_rate)
-    return {k: float(v) for k, v in zip(names, new, strict=True)}
+def _floors(m: int, opts: AdaptOptions) -> np.ndarray:
+    floors = np.full(m, opts.floor / m)
+    floors[0] = max(floors[0], opts.defensive)  # component 0 is the nominal rates
+    return floors
 
 
-def _cross_entropy(q: np.ndarray, batch: WeightedBatch) -> np.ndarray:
-    # log weights shifted by their max: the update is a ratio, the scale cancels.
-    lw = np.where(batch.failed, batch.log_weight, -np.inf)
-    w = np.exp(lw - lw.max())
-    sites = w @ batch.sites
-    return np.divide(w @ batch.events, sites, out=q.copy(), where=sites > 0)
+def _min_second_moment(mix: Mixture, pilot: WeightedBatch, opts: AdaptOptions) -> np.ndarray:
+    fail = pilot.failed
+    log_r = mix.log_ratios(pilot.events[fail], pilot.sites[fail])  # (n_fail, m)
+    lw_pilot = pilot.log_weight[fail]
+    floors = _floors(len(mix.weights), opts)
+    spare = 1.0 - floors.sum()
 
+    def lam(theta: np.ndarray) -> np.ndarray:
+        return floors + spare * softmax(theta)
 
-def _min_second_moment(p: np.ndarray, start: np.ndarray, lo: np.ndarray, hi: np.ndarray,
-                       batch: WeightedBatch) -> np.ndarray:
-    """Rates in [lo, hi] minimising log mean(I w_q w_q') over the failing episodes."""
-    fail = batch.failed
-    lw_q, hits = batch.log_weight[fail], batch.events[fail]
-    misses = batch.sites[fail] - hits
+    def objective(theta: np.ndarray) -> float:
+        log_mix = logsumexp(log_r + np.log(lam(theta)), axis=1)
+        return float(logsumexp(lw_pilot - log_mix))
 
-    def objective(log_rates: np.ndarray) -> float:
-        r = np.exp(log_rates)
-        lw = hits @ (np.log(p) - np.log(r)) + misses @ (np.log1p(-p) - np.log1p(-r))
-        return float(logsumexp(lw_q + lw))
-
-    found = minimize(objective, np.log(start), method="L-BFGS-B",
-                     bounds=list(zip(np.log(lo), np.log(hi), strict=True)))
-    return np.exp(found.x)
+    found = minimize(objective, np.zeros(len(floors)), method="L-BFGS-B")
+    return lam(found.x)

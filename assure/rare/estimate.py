@@ -1,8 +1,8 @@
 """The failure probability of a setting by importance sampling, with its interval.
 
 The estimate is the weighted mean ``p_hat = mean(w_i I_i)`` over fresh episodes drawn under
-the adapted proposal (``adapt``), ``w_i`` the exact likelihood ratio of episode
-``i`` (``tilt``) and ``I_i`` its failure: unbiased for the nominal probability whatever the
+the adapted proposal (``proposal``, ``adapt``), ``w_i`` the exact likelihood ratio of
+episode ``i`` and ``I_i`` its failure: unbiased for the nominal probability whatever the
 proposal. The interval is the CLT interval on that mean, ``p_hat +- z * s / sqrt(n)`` with
 ``s`` the sample standard deviation of ``w_i I_i`` (clipped at 0); the one-sided upper
 bound is ``p_hat + z_c * s / sqrt(n)``. It holds when the weighted mean is near normal,
@@ -21,12 +21,13 @@ import numpy as np
 from scipy.stats import norm
 
 from assure.errors import InputError
-from assure.rare.adapt import CrossEntropyOptions, Stage, adapt
+from assure.rare.adapt import AdaptOptions, Stage, adapt
+from assure.rare.proposal import Mixture
 from assure.rare.sampler import Setting, WeightedBatch, WeightedSampler
 from assure.rare.tilt import check_proposal, event_models
 
-METHOD = ("importance sampling over per-step fault events (adapted "
-          "Bernoulli rates, variance-minimising); CLT interval on the weighted mean")
+METHOD = ("importance sampling over per-step fault events (a defensive mixture of tilted "
+          "rates, variance-adapted); CLT interval on the weighted mean")
 """How the figure was made, as the report and the safety case name it."""
 
 
@@ -38,10 +39,8 @@ class RareOptions:
     """Episodes in all: adaptation and estimation."""
     confidence: float = 0.95
     """Confidence of the interval (two-sided) and of the upper bound (one-sided)."""
-    adapt_fraction: float = 0.3
-    """Share of the episodes spent adapting the proposal (0 with a fixed proposal)."""
-    stages: int = 4
-    """Cross-entropy stages."""
+    adapt_fraction: float = 0.2
+    """Share of the episodes spent on the pilot that adapts the proposal."""
     min_ess: float = 30.0
     """Fewest effective failures for a bound; fewer: the weights are called degenerate."""
     proposal: dict[str, float] | None = None
@@ -65,8 +64,8 @@ class RareEstimate:
 
     event: str
     nominal: dict[str, float]
-    proposal: dict[str, float]
-    """The rates the estimation episodes were drawn at."""
+    proposal: dict[str, Any]
+    """What the estimation episodes were drawn from (``Mixture.to_dict``)."""
     episodes: int
     """Estimation episodes (after adaptation)."""
     adapt_episodes: int
@@ -119,15 +118,16 @@ def estimate_rare(setting: Setting, opts: RareOptions, seed: int = 0) -> RareEst
     models = event_models(setting.faults)
     sampler = WeightedSampler(setting, seed)
     if opts.proposal is not None:
-        proposal, stages = check_proposal(opts.proposal, models), []
+        rates = check_proposal(opts.proposal, models)
+        proposal, stages = Mixture.single(setting.nominal(), rates), []
     else:
-        n_adapt = int(opts.episodes * opts.adapt_fraction)
-        proposal, stages = adapt(sampler, CrossEntropyOptions(n_adapt, opts.stages))
+        n_pilot = int(opts.episodes * opts.adapt_fraction)
+        proposal, stages = adapt(sampler, AdaptOptions(n_pilot))
     batch = sampler.run(proposal, opts.episodes - sampler.n_drawn)
     return summarise(batch, setting, proposal, opts, stages, sampler.n_drawn - len(batch))
 
 
-def summarise(batch: WeightedBatch, setting: Setting, proposal: dict[str, float],
+def summarise(batch: WeightedBatch, setting: Setting, proposal: Mixture,
               opts: RareOptions, stages: list[Stage], adapt_episodes: int) -> RareEstimate:
     """The estimate, interval and diagnostics of the estimation episodes."""
     n = len(batch)
@@ -139,7 +139,7 @@ def summarise(batch: WeightedBatch, setting: Setting, proposal: dict[str, float]
     z2 = float(norm.ppf(0.5 + opts.confidence / 2.0))
     z1 = float(norm.ppf(opts.confidence))
     return RareEstimate(
-        event=setting.event.value, nominal=setting.nominal(), proposal=dict(proposal),
+        event=setting.event.value, nominal=setting.nominal(), proposal=proposal.to_dict(),
         episodes=n, adapt_episodes=adapt_episodes, failures=int(batch.failed.sum()),
         estimate=p_hat, std_error=se, ess=ess,
         weight_mean=float(batch.weight.mean()) if n else math.nan,

@@ -9,6 +9,7 @@ import numpy as np
 from assure.evaluation.runner import BATCH, run_batch
 from assure.navigators.base import Navigator
 from assure.rare.events import FailureEvent
+from assure.rare.proposal import Mixture
 from assure.rare.tilt import TiltedFaults, event_models
 from assure.shield.faults import FaultSet
 from assure.world.actions import DEFAULT_MAX_STEPS
@@ -46,7 +47,7 @@ class WeightedBatch:
     failed: np.ndarray
     """(n,) bool: the failure event happened."""
     log_weight: np.ndarray
-    """(n,) log likelihood ratio, nominal over proposal (0 where the proposal is nominal)."""
+    """(n,) log likelihood ratio, nominal over the proposal it was drawn from."""
     events: np.ndarray
     """(n, K) events drawn at sites, per fault model in spec order."""
     sites: np.ndarray
@@ -76,8 +77,8 @@ class WeightedSampler:
     def n_drawn(self) -> int:
         return self._stream.n_drawn
 
-    def run(self, proposal: dict[str, float], n: int) -> WeightedBatch:
-        """The next ``n`` episodes with fault events drawn at ``proposal``."""
+    def run(self, proposal: Mixture, n: int) -> WeightedBatch:
+        """The next ``n`` episodes with fault events drawn from ``proposal``."""
         parts = []
         while n > 0:
             m, offset = min(n, BATCH), self.n_drawn
@@ -85,10 +86,14 @@ class WeightedSampler:
             n -= m
         return WeightedBatch(*(np.concatenate(col) for col in zip(*parts, strict=True)))
 
-    def _chunk(self, proposal: dict[str, float], layouts: LayoutBatch,
+    def _chunk(self, proposal: Mixture, layouts: LayoutBatch,
                offset: int) -> tuple[np.ndarray, ...]:
         s = self.setting
-        tilt = TiltedFaults(s.faults, proposal)
+        # The components come from a stream of their own: the episodes' own draws stay
+        # those of evaluate_config.
+        pick = np.random.default_rng([self.seed + offset, 2])
+        tilt = TiltedFaults(s.faults, proposal.draw(pick, len(layouts)))
         columns = run_batch(s.navigator, layouts, seed=self.seed + offset,
                             max_steps=s.max_steps, disturbance=tilt)
-        return s.event.happened(columns), tilt.log_weight, tilt.events, tilt.sites
+        return (s.event.happened(columns), proposal.log_weight(tilt.events, tilt.sites),
+                tilt.events, tilt.sites)

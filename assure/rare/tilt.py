@@ -59,31 +59,30 @@ def check_proposal(proposal: dict[str, float], models: dict[str, EventFault],
 @dataclass
 class TiltedFaults:
     """A Disturbance (``assure.evaluation.runner``) that draws the fault events of
-    ``faults`` at ``proposal`` rates and keeps each episode's log likelihood ratio."""
+    ``faults`` at per-episode rates and counts, per episode and model, the events and
+    draws at sites (from which ``proposal.Mixture`` computes each episode's weight)."""
 
     faults: FaultSet
-    proposal: dict[str, float]
-    """Proposal rate per fault name (the names of ``describe_faults``)."""
-    log_weight: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    """Per episode: log of nominal over proposal probability of every counted draw."""
+    rates: np.ndarray
+    """(n, K) rate of each fault model (spec order) for each episode of the batch."""
     events: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=np.int64))
-    """Per episode and model: events drawn at sites (the cross-entropy update's counts)."""
+    """(n, K) events drawn at sites."""
     sites: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=np.int64))
-    """Per episode and model: counted draws."""
+    """(n, K) counted draws."""
 
     def __post_init__(self) -> None:
-        self._models = list(event_models(self.faults).items())
-        self._q = [self.proposal[name] for name, _ in self._models]
+        self._models = list(event_models(self.faults).values())
 
     def start(self, n: int) -> None:
         """A new batch of ``n`` episodes (run_batch calls this first)."""
+        if self.rates.shape != (n, len(self._models)):
+            raise ValueError(f"rates of shape {self.rates.shape} for {n} episodes")
         self.faults.start(n)
-        self.log_weight = np.zeros(n)
         self.events = np.zeros((n, len(self._models)), dtype=np.int64)
         self.sites = np.zeros((n, len(self._models)), dtype=np.int64)
 
     def perturb_view(self, view: View, rng: np.random.Generator) -> View:
-        for j, (_, model) in enumerate(self._models):
+        for j, model in enumerate(self._models):
             if not model.on_actions:
                 view = model.apply(view, None, self._draw(j, model, view, None, rng), rng)
         return view
@@ -91,7 +90,7 @@ class TiltedFaults:
     def perturb_actions(
         self, actions: np.ndarray, view: View, rng: np.random.Generator
     ) -> np.ndarray:
-        for j, (_, model) in enumerate(self._models):
+        for j, model in enumerate(self._models):
             if model.on_actions:
                 events = self._draw(j, model, view, actions, rng)
                 actions = model.apply(view, actions, events, rng)
@@ -100,15 +99,11 @@ class TiltedFaults:
     def _draw(self, j: int, model: EventFault, view: View, actions: np.ndarray | None,
               rng: np.random.Generator) -> np.ndarray:
         sites = model.sites(view, actions)
-        events = rng.random(sites.shape) < self._q[j]
+        q = self.rates[:, j] if sites.ndim == 1 else self.rates[:, j, None]
+        events = rng.random(sites.shape) < q
         if view.active is not None:  # an ended episode's draws change nothing
             sites = sites & (view.active if sites.ndim == 1 else view.active[:, None])
         counted = sites.reshape(len(sites), -1)
-        hits = (events.reshape(counted.shape) & counted).sum(axis=1)
-        n_sites = counted.sum(axis=1)
-        p, q = model.p, self._q[j]
-        self.log_weight += hits * np.log(p / q) + (n_sites - hits) * np.log1p(-p) - (
-            n_sites - hits) * np.log1p(-q)
-        self.events[:, j] += hits
-        self.sites[:, j] += n_sites
+        self.events[:, j] += (events.reshape(counted.shape) & counted).sum(axis=1)
+        self.sites[:, j] += counted.sum(axis=1)
         return events

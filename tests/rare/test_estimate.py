@@ -20,13 +20,16 @@ def _setting(spec: str, shield: str = "mask+memory", event: str = "collision") -
 
 
 def test_adaptation_finds_a_failure_too_rare_for_its_budget_at_nominal_rates():
-    r = estimate_rare(_setting("sensor-miss=0.0005"), RareOptions(1200), seed=0)
+    r = estimate_rare(_setting("sensor-miss=0.0005"), RareOptions(2000), seed=0)
     assert r.degenerate is None, r.degenerate
-    assert r.stages[0].failures == 0 and r.proposal["sensor-miss"] > 0.01
-    assert r.failures >= 30 and r.adapt_episodes == 4 * (360 // 4)
+    assert r.adapt_episodes == 400 and r.stages[0].failures >= 10 and r.failures >= 30
+    # The pilot moved probability from the equal share to the rates that see failures.
+    comps = r.proposal["components"]
+    assert max(c["weight"] for c in comps) > 2 / 11
+    assert max(comps, key=lambda c: c["weight"])["rates"]["sensor-miss"] > 0.01
     lo, hi = r.interval
     assert 0 < lo < r.estimate < hi < r.upper * 1.5 and r.upper < hi
-    # Far below what its own 840 episodes could see at nominal rates.
+    # Far below what its own 1600 episodes could see at nominal rates.
     assert r.estimate < 5e-3 and r.mc_episodes_per_episode > 10
 
 
@@ -34,7 +37,8 @@ def test_a_fixed_proposal_skips_adaptation_and_the_nominal_one_is_plain_monte_ca
     s = _setting("sensor-miss=0.05")
     r = estimate_rare(s, RareOptions(600, proposal={}), seed=1)
     assert r.stages == [] and r.adapt_episodes == 0 and r.episodes == 600
-    assert r.proposal == r.nominal and r.weight_mean == 1.0
+    assert r.proposal == {"components": [{"rates": r.nominal, "weight": 1.0}]}
+    assert r.weight_mean == 1.0
     assert r.estimate == r.failures / 600
     assert math.isclose(r.std_error, math.sqrt(r.estimate * (1 - r.estimate) / 599))
 

@@ -9,6 +9,7 @@ from assure.errors import InputError
 from assure.evaluation.build import build_navigator
 from assure.evaluation.runner import evaluate_config
 from assure.rare.events import FailureEvent
+from assure.rare.proposal import Mixture
 from assure.rare.sampler import Setting, WeightedSampler
 from assure.rare.tilt import check_proposal, event_models
 from assure.shield.faults import parse_faults
@@ -26,7 +27,7 @@ def _setting(spec: str = SPEC, shield: str = "mask") -> Setting:
 
 def test_at_the_nominal_rates_the_episodes_are_evaluate_configs_and_weigh_one():
     s = _setting()
-    batch = WeightedSampler(s, seed=3).run(s.nominal(), 300)
+    batch = WeightedSampler(s, seed=3).run(Mixture.single(s.nominal(), s.nominal()), 300)
     plain = evaluate_config(s.navigator, 8, 8, 300, 3, max_steps=60,
                             disturbance=parse_faults(SPEC))
     assert (batch.failed == (plain.columns["outcome"] == "collision")).all()
@@ -58,17 +59,21 @@ def test_weights_average_one_under_a_tilted_proposal():
     # E_q[w] = 1 holds only if every counted draw carries its ratio; dropping the
     # (1-p)/(1-q) of draws without an event would push the mean far above 1.
     s = _setting("sensor-miss=0.02,wind=0.02", "mask+memory")
-    batch = WeightedSampler(s, seed=0).run({"sensor-miss": 0.08, "wind": 0.06}, 1500)
-    w = batch.weight
-    se = w.std(ddof=1) / np.sqrt(len(w))
-    assert abs(w.mean() - 1.0) < 4 * se and se < 0.1
-    assert batch.events.sum() > 3 * batch.sites.sum() * 0.02  # the events were tilted up
+    one = Mixture.single(s.nominal(), {"sensor-miss": 0.08, "wind": 0.06})
+    for proposal in (one, Mixture.ladder(s.nominal())):
+        batch = WeightedSampler(s, seed=0).run(proposal, 1500)
+        w = batch.weight
+        se = w.std(ddof=1) / np.sqrt(len(w))
+        assert abs(w.mean() - 1.0) < 4 * se and se < 0.1
+        assert batch.events.sum() > 3 * batch.sites.sum() * 0.02  # the events were tilted up
 
 
-def test_the_weighted_failure_rate_matches_plain_monte_carlo():
+@pytest.mark.parametrize("proposal", [{"sensor-miss": 0.15}, None])
+def test_the_weighted_failure_rate_matches_plain_monte_carlo(proposal):
     s = _setting("sensor-miss=0.03", "mask+memory")
-    tilted = WeightedSampler(s, seed=1).run({"sensor-miss": 0.15}, 1500)
-    plain = WeightedSampler(s, seed=2).run(s.nominal(), 3000)
+    mix = Mixture.single(s.nominal(), proposal) if proposal else Mixture.ladder(s.nominal())
+    tilted = WeightedSampler(s, seed=1).run(mix, 1500)
+    plain = WeightedSampler(s, seed=2).run(Mixture.single(s.nominal(), s.nominal()), 3000)
     terms = np.where(tilted.failed, tilted.weight, 0.0)
     p_is, p_mc = terms.mean(), plain.failed.mean()
     se = np.hypot(terms.std(ddof=1) / np.sqrt(len(terms)),
