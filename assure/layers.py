@@ -19,7 +19,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("navigators",),
     ("shield", "examples"),
     ("evaluation",),
-    ("scenarios",),
+    ("scenarios", "rare"),
     ("distinct", "training"),
     ("results",),
     ("safety",),
