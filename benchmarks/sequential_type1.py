@@ -1,6 +1,6 @@
 """Sequential claims: type-I error of stopping early, and the episodes it saves.
 
-    python benchmarks/sequential_type1.py [--runs 20000] [--episodes 2000] [--every 100]
+    python benchmarks/sequential_type1.py [--runs 5000] [--episodes 2000] [--every 100]
 
 For claims "rate <= limit" and "rate >= limit" (the shapes of the campaign's proportion
 criteria), simulated Bernoulli runs of ``--episodes`` looked at every ``--every`` episodes
@@ -63,7 +63,7 @@ def simulate(p: float, looks: np.ndarray, table: np.ndarray, runs: int,
 
 def main() -> None:
     parser = argparse.ArgumentParser()
-    parser.add_argument("--runs", type=int, default=20000)
+    parser.add_argument("--runs", type=int, default=5000)
     parser.add_argument("--episodes", type=int, default=2000)
     parser.add_argument("--every", type=int, default=100)
     args = parser.parse_args()
