@@ -3,25 +3,25 @@
 from __future__ import annotations
 
 import argparse
-import json
+import math
 import sys
 
-from assure import limits
+from assure import limits, strict_json
+from assure.commands.shield_args import add_shield_argument, build_risk, build_route
 from assure.errors import InputError
-from assure.evaluation.build import build_navigator, build_risk, build_route
+from assure.evaluation.build import build_navigator
 from assure.rare.estimate import RareEstimate, RareOptions, estimate_rare
 from assure.rare.events import FailureEvent
 from assure.rare.sampler import Setting
 from assure.rare.tilt import event_models
 from assure.shield.faults import parse_faults
-from assure.shield.modes import ShieldMode
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("estimate", help="a rare failure probability with a confidence "
                        "interval, by importance sampling over fault events")
     p.add_argument("--navigator", required=True, help="as for evaluate (e.g. planner)")
-    p.add_argument("--shield", default="off", help="shield parts, e.g. mask+memory")
+    add_shield_argument(p)
     p.add_argument("--assume", default=None, help="risk and route parts' model (as evaluate)")
     p.add_argument("--risk-delta", type=float, default=None, help="risk part's delta")
     p.add_argument("--route-weight", type=float, default=None, help="route part's weight")
@@ -57,10 +57,7 @@ def _setting(args: argparse.Namespace) -> Setting:
     faults = parse_faults(args.fault)
     event_models(faults)  # refuses what cannot be weighted before anything flies
     event = FailureEvent.parse(args.event)
-    try:
-        shield = ShieldMode.parse(args.shield)
-    except InputError as exc:
-        raise InputError(f"--shield: {exc}") from None
+    shield = args.shield
     risk = build_risk(shield, args.assume, args.risk_delta, None)
     navigator = build_navigator(args.navigator, shield, risk,
                                 build_route(shield, args.route_weight))
@@ -83,10 +80,10 @@ def run(args: argparse.Namespace) -> int:
     opts = RareOptions(args.episodes, args.confidence, min_ess=args.min_ess,
                        proposal=_proposal(args.proposal))
     result = estimate_rare(setting, opts, seed=args.seed)
-    out = result.to_dict() | {"navigator": args.navigator, "shield": args.shield,
+    out = result.to_dict() | {"navigator": args.navigator, "shield": str(args.shield),
                               "size": args.size, "n_obstacles": args.obstacles,
                               "seed": args.seed}
-    print(json.dumps(out, sort_keys=True) if args.json else text(result))
+    print(strict_json.dumps(out, sort_keys=True) if args.json else text(result))
     if result.degenerate:
         print(f"assure: error: estimate: no bound: {result.degenerate}", file=sys.stderr)
         return 1
@@ -99,7 +96,8 @@ def text(r: RareEstimate) -> str:
     rates = "; ".join(", ".join(f"{k}={v:.3g}" for k, v in c["rates"].items())
                       + f" ({c['weight']:.0%})" for c in parts[:3])
     nominal = ", ".join(f"{k}={v:g}" for k, v in r.nominal.items())
-    lines = [f"P({r.event}) = {r.estimate:.3g} (std error {r.std_error:.2g})"]
+    se = f"{r.std_error:.2g}" if math.isfinite(r.std_error) else "undefined"
+    lines = [f"P({r.event}) = {r.estimate:.3g} (std error {se})"]
     if r.interval:
         lines.append(f"  {r.confidence:.0%} CLT interval [{r.interval[0]:.3g}, "
                      f"{r.interval[1]:.3g}], one-sided upper bound {r.upper:.3g}")

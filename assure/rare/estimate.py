@@ -98,9 +98,9 @@ class RareEstimate:
     def to_dict(self) -> dict[str, Any]:
         return {
             "event": self.event, "method": self.method, "estimate": self.estimate,
-            "std_error": self.std_error, "confidence": self.confidence,
+            "std_error": _finite(self.std_error), "confidence": self.confidence,
             "interval": list(self.interval) if self.interval else None, "upper": self.upper,
-            "ess": self.ess, "weight_mean": self.weight_mean, "failures": self.failures,
+            "ess": self.ess, "weight_mean": _finite(self.weight_mean), "failures": self.failures,
             "episodes": self.episodes, "adapt_episodes": self.adapt_episodes,
             "nominal": self.nominal, "proposal": self.proposal,
             "degenerate": self.degenerate,

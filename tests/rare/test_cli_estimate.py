@@ -10,11 +10,25 @@ BASE = ("estimate", "--navigator", "planner", "--shield", "mask+memory", "--size
         "--obstacles", "8", "--max-steps", "100")
 
 
+def _strict(text: str) -> dict:
+    def refuse(name: str) -> None:
+        raise ValueError(f"{name} is not JSON")
+
+    return json.loads(text, parse_constant=refuse)
+
+
+def test_one_episode_has_no_standard_error_and_the_json_stays_strict(run_cli):
+    res = run_cli(*BASE, "--fault", "sensor-miss=0.1", "--episodes", "1", "--json")
+    data = _strict(res.out)
+    assert res.code == 1 and data["std_error"] is None and data["upper"] is None
+    assert "only 1 estimation episode" in data["degenerate"]
+
+
 def test_estimate_prints_the_interval_the_ess_and_the_method(run_cli):
     args = ("--fault", "sensor-miss=0.002", "--proposal", "sensor-miss=0.1", "--episodes", "800")
     res = run_cli(*BASE, *args, "--json")
     assert res.code == 0, res.err
-    data = json.loads(res.out)
+    data = _strict(res.out)
     assert data["degenerate"] is None and data["ess"] >= 30
     lo, hi = data["interval"]
     assert lo <= data["estimate"] <= hi and data["upper"] < hi
@@ -27,7 +41,7 @@ def test_degenerate_weights_print_no_bound_and_exit_1(run_cli):
     res = run_cli(*BASE, "--fault", "sensor-miss=0.001", "--episodes", "300",
                   "--proposal", "sensor-miss=0.9", "--json")
     assert res.code == 1
-    assert json.loads(res.out)["upper"] is None
+    assert _strict(res.out)["upper"] is None
     assert res.err.startswith("assure: error: estimate: no bound: weights degenerate")
 
 
