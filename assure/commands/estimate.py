@@ -15,6 +15,7 @@ from assure.rare.events import FailureEvent
 from assure.rare.sampler import Setting
 from assure.rare.tilt import event_models
 from assure.shield.faults import parse_faults
+from assure.world.actions import DEFAULT_MAX_STEPS
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -41,7 +42,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--min-ess", type=float, default=30.0,
                    help="fewest effective failures for a bound (default 30)")
     p.add_argument("--seed", type=int, default=0, help="seed of layouts and draws")
-    p.add_argument("--max-steps", type=int, default=1000, help="step limit per episode")
+    p.add_argument("--max-steps", type=int, default=DEFAULT_MAX_STEPS,
+                   help=f"step limit per episode (default {DEFAULT_MAX_STEPS})")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=run)
 

@@ -7,16 +7,18 @@ import enum
 import numpy as np
 
 from assure.errors import InputError
+from assure.world.actions import Outcome
 from assure.world.geometry import UNREACHABLE
 
 
 class FailureEvent(enum.StrEnum):
-    """An episode's failure: a named outcome, or a timeout on a solvable layout."""
+    """An episode's failure: a named outcome (``Outcome``), or a timeout on a solvable
+    layout."""
 
-    COLLISION = "collision"
-    TIMEOUT = "timeout"
-    HALTED = "halted"
-    SUCCESS = "success"
+    COLLISION = Outcome.COLLISION.value
+    TIMEOUT = Outcome.TIMEOUT.value
+    HALTED = Outcome.HALTED.value
+    SUCCESS = Outcome.SUCCESS.value
     TIMEOUT_SOLVABLE = "timeout-solvable"
 
     @classmethod
@@ -30,5 +32,6 @@ class FailureEvent(enum.StrEnum):
     def happened(self, columns: dict[str, np.ndarray]) -> np.ndarray:
         """Per episode of run_batch's columns: did this event happen."""
         if self is FailureEvent.TIMEOUT_SOLVABLE:
-            return (columns["outcome"] == "timeout") & (columns["optimal"] != UNREACHABLE)
+            return ((columns["outcome"] == Outcome.TIMEOUT.value)
+                    & (columns["optimal"] != UNREACHABLE))
         return columns["outcome"] == self.value
