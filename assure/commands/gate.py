@@ -73,6 +73,13 @@ def recheck_options(args: argparse.Namespace) -> RecheckOptions:
     return RecheckOptions(n_units=args.recheck, seconds=args.recheck_seconds)
 
 
+def evidence_inputs(evidence: str, baseline: str | None) -> list[Path]:
+    """What the gate reads: the evidence's files and the baseline release folder (no
+    output may be one of them, or lie inside the release)."""
+    return [*(Path(evidence) / n for n in ("evidence.json", "results.json")),
+            *([Path(baseline)] if baseline else [])]
+
+
 def run_gate_command(args: argparse.Namespace) -> int:
     # Before any work (never a late traceback), and never over the evidence it judges.
     check_file_target(args.junit, "--junit", inputs=evidence_inputs(args.evidence,

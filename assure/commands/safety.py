@@ -102,9 +102,7 @@ def run_report(args: argparse.Namespace) -> int:
 
     folder = Path(args.evidence)
     results_path, evidence_path = folder / "results.json", folder / "evidence.json"
-    inputs = [results_path, evidence_path, args.ffa, args.requirements,
-              *(Path(args.baseline) / n for n in ("results.json", "evidence.json")
-                if args.baseline)]
+    inputs = [results_path, evidence_path, args.ffa, args.requirements, args.baseline]
     check_file_target(args.out, "--out", inputs=inputs)
     beside = Path(args.out).parent
     if evidence_path.is_file():  # only then are they written
