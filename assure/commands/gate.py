@@ -45,11 +45,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     r.set_defaults(run=run_release)
 
 
-def evidence_inputs(*folders: str | None) -> list[Path]:
-    """The files the gate reads in evidence folders (an output may be none of them)."""
-    return [Path(f) / name for f in folders if f for name in ("evidence.json", "results.json")]
-
-
 def _proof_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--recheck", type=int, default=None, metavar="N",
                    help="random work units to re-execute besides one of every run a required "
