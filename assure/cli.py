@@ -2,17 +2,23 @@
 
 Each area's subcommands live in ``assure/commands/<area>.py`` with a ``register(sub)``
 function; the library code they call returns values and raises AssureError on bad input.
+Whatever else ends a command is one stderr line too (docs/limits.md): a ``SystemExit``
+from foreign code (never exit 0 having written nothing), an OS error, a closed stdout
+(``| head``), a deleted working directory, Ctrl-C at any time, imports included.
 """
 
 from __future__ import annotations
 
 import argparse
+import errno
 import importlib
+import os
 import sys
+import warnings
 from collections.abc import Sequence
-from typing import NoReturn
+from typing import Any, NoReturn
 
-from assure.errors import AssureError
+from assure.errors import AssureError, printable
 
 COMMAND_MODULES = (
     "assure.commands.evaluate",
@@ -27,15 +33,26 @@ COMMAND_MODULES = (
     "assure.commands.export",
     "assure.commands.estimate",
 )
+EXIT_INTERRUPTED = 130
+EXIT_BROKEN_PIPE = 141
+"""128 + SIGPIPE: what a shell reports for a command whose reader went away."""
 
 
 class OneLineParser(argparse.ArgumentParser):
     """argparse, but a usage error is the project's one stderr line and exit code 2
-    (argparse's own prints the usage block first: several lines a script cannot parse)."""
+    (argparse's own prints the usage block first: several lines a script cannot parse),
+    and numbers are ASCII digits only (``int('١٠')`` is 10 to Python)."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        from assure.limits import ascii_float, ascii_int
+
+        self.register("type", int, ascii_int)
+        self.register("type", float, ascii_float)
 
     def error(self, message: str) -> NoReturn:
         first = message.splitlines()[0] if message else "bad arguments"
-        print(f"assure: error: {self.prog}: {first}; see {self.prog} --help", file=sys.stderr)
+        _say(f"assure: error: {self.prog}: {printable(first)}; see {self.prog} --help")
         sys.exit(2)
 
 
@@ -51,15 +68,88 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point: returns the exit code (0 ok, 1 a check failed, 2 bad input)."""
+    try:
+        return _main(argv)
+    except KeyboardInterrupt:  # here only before the handlers below exist (imports)
+        _say("assure: interrupted")
+        return EXIT_INTERRUPTED
+    except BrokenPipeError:
+        return _broken_pipe()
+
+
+def _main(argv: Sequence[str] | None) -> int:
+    from assure.navigators.bound import watch_interrupts
+
+    watch_interrupts()
+    _quiet_libraries()
+    cwd_error = _missing_cwd()
+    if cwd_error:
+        _say(cwd_error)
+        return 2
     args = build_parser().parse_args(argv)
     try:
-        return int(args.run(args) or 0)
+        code = int(args.run(args) or 0)
+        sys.stdout.flush()  # a closed pipe is reported here, inside the handlers
+        return code
     except AssureError as exc:
-        print(f"assure: error: {exc}", file=sys.stderr)
+        _say(f"assure: error: {printable(str(exc))}")
         return exc.exit_code
     except KeyboardInterrupt:
-        print("assure: interrupted", file=sys.stderr)
-        return 130
+        _say("assure: interrupted")
+        return EXIT_INTERRUPTED
+    except BrokenPipeError:
+        return _broken_pipe()
+    except OSError as exc:  # the OS said no where no check could foresee it
+        _say(f"assure: error: {_os_message(exc)}")
+        return 2
+    except SystemExit as exc:  # foreign code not run through the navigator guard
+        _say(f"assure: error: the command was ended by SystemExit({exc.code!r}) before it "
+             "had written its outputs; nothing it promised can be trusted")
+        return 2
+
+
+def _say(line: str) -> None:
+    try:
+        print(line, file=sys.stderr, flush=True)
+    except OSError:
+        pass  # stderr itself is gone: the exit code is all that is left
+
+
+def _quiet_libraries() -> None:
+    """torch's and onnx's warnings are not the user's business: they would add lines to
+    the one-line error (onnxruntime logs from C: its loader sets its level)."""
+    warnings.filterwarnings("ignore", module=r"(torch|onnx|onnxruntime)(\..*)?")
+
+
+def _missing_cwd() -> str | None:
+    try:
+        os.getcwd()
+    except FileNotFoundError:
+        return ("assure: error: the working directory no longer exists (it was deleted); "
+                "cd to an existing folder and run again")
+    return None
+
+
+def _broken_pipe() -> int:
+    """stdout's reader went away (``assure layout show big.json | head``): stop quietly."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # so the exit-time flush does not fail again
+    except (OSError, ValueError):
+        pass
+    return EXIT_BROKEN_PIPE
+
+
+def _os_message(exc: OSError) -> str:
+    where = printable(str(exc.filename)) if exc.filename is not None else "a file"
+    reason = exc.strerror or str(exc)
+    if exc.errno == errno.ENAMETOOLONG:
+        return f"{_short(where)}: file name too long; choose a shorter path"
+    return f"{_short(where)}: {reason}; check the path and its folder"
+
+
+def _short(text: str, limit: int = 200) -> str:
+    return text if len(text) <= limit else f"{text[:limit // 2]}...{text[-limit // 2:]}"
 
 
 if __name__ == "__main__":

@@ -44,3 +44,11 @@ class CheckFailed(AssureError):
     """A check ran and said no (the gate refused a release). Exit code 1."""
 
     exit_code = 1
+
+
+def printable(text: str) -> str:
+    """``text`` with control characters escaped (``\\n``, ``\\x1b``) as repr does: a name
+    holding a newline or an ANSI escape cannot break the one-line error or the terminal."""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() or c == " " else repr(c)[1:-1] for c in text)

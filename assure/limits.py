@@ -39,9 +39,35 @@ MAX_GPS_SIGMA = float(MAX_GRID_SIDE)
 """Largest GPS noise standard deviation, in cells (beyond it every position is noise)."""
 MAX_NAME_LENGTH = 100
 """Longest name that becomes a file name (a suite's ``name``)."""
+MAX_NAVIGATOR_CALL_S = 30.0
+"""Longest one call of a foreign navigator may run (a PPO-LSTM step of 2000 drones takes
+milliseconds): beyond it the run is refused, not left hanging."""
+MAX_INT_DIGITS = 4300
+"""Python's own limit on digits in a number converted from text (int('9' * 4301) raises)."""
 
 SAFE_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._+-]*$")
 """Names that become file names: letters, digits, ``. _ + -``, not starting with a dot."""
+
+
+_ASCII_INT = re.compile(r"[+-]?[0-9]+")
+_ASCII_FLOAT = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?|[+-]?(nan|inf|infinity)",
+                          re.IGNORECASE)
+
+
+def ascii_int(text: str) -> int:
+    """A whole number written in ASCII digits (``int`` also takes ``'١٠'``, ``'１０'`` and
+    ``'1_0'``; a Bengali 4 looks like an 8). ValueError otherwise, as ``int`` raises."""
+    if not (_ASCII_INT.fullmatch(text.strip()) and len(text) <= MAX_INT_DIGITS):
+        raise ValueError(f"not a whole number in ASCII digits: {text!r}")
+    return int(text)
+
+
+def ascii_float(text: str) -> float:
+    """A number written in ASCII (digits, ``.``, an exponent; ``nan`` and ``inf`` are left
+    for the range checks to refuse by name). ValueError otherwise, as ``float`` raises."""
+    if not _ASCII_FLOAT.fullmatch(text.strip()):
+        raise ValueError(f"not a number in ASCII digits: {text!r}")
+    return float(text)
 
 
 def check_int(value: int, what: str, lo: int, hi: int) -> int:

@@ -44,6 +44,7 @@ import numpy as np
 
 from assure.errors import InputError
 from assure.navigators.base import Navigator, choose_with
+from assure.navigators.bound import ForeignFailure
 from assure.world.actions import ACTION_NAMES, HALT, HOVER
 from assure.world.batch import LayoutBatch
 from assure.world.gridbatch import GridBatch, View
@@ -142,11 +143,11 @@ def _check_same_seed(navigator: Navigator, layouts: LayoutBatch, opt: ProbeOptio
            "memory in the state, not on the navigator")
     if differ.size:
         t, row = differ[0]
-        raise _fail(navigator, prop, f"two rollouts from seed {opt.seed} moved "
+        raise fail(navigator, prop, f"two rollouts from seed {opt.seed} moved "
                     f"{moves_a[t, row]} then {moves_b[t, row]} at step {t}, row {row}", fix)
     key = _first_difference(stats_a, stats_b, np.arange(len(layouts)))
     if key is not None:
-        raise _fail(navigator, prop, f"two rollouts from seed {opt.seed} end with "
+        raise fail(navigator, prop, f"two rollouts from seed {opt.seed} end with "
                     f"different episode_stats column {key!r}", fix)
 
 
@@ -182,32 +183,32 @@ def _distribution(navigator: Navigator, view: View, state: Any) -> tuple[np.ndar
     """``navigator.distribution``, its output checked for shape and rows."""
     out = _call(navigator, "shape", "distribution", view, state)
     if not isinstance(out, tuple) or len(out) != 2:
-        raise _fail(navigator, "shape", f"distribution returned {type(out).__name__}, "
+        raise fail(navigator, "shape", f"distribution returned {type(out).__name__}, "
                     "not a pair", "return (probs, next_state)")
     probs, state = out
-    _check_shape(navigator, probs, len(view.obs))
-    _check_rows(navigator, probs)
+    check_shape(navigator, probs, len(view.obs))
+    check_rows(navigator, probs)
     return probs, state
 
 
-def _check_shape(navigator: Navigator, probs: Any, n: int) -> None:
+def check_shape(navigator: Navigator, probs: Any, n: int) -> None:
     if not isinstance(probs, np.ndarray):
-        raise _fail(navigator, "shape", f"probabilities are a {type(probs).__name__}",
+        raise fail(navigator, "shape", f"probabilities are a {type(probs).__name__}",
                     "return a numpy array (a tensor's .numpy())")
     if probs.shape != (n, 4):
-        raise _fail(navigator, "shape", f"probabilities have shape {probs.shape} for {n} "
+        raise fail(navigator, "shape", f"probabilities have shape {probs.shape} for {n} "
                     "views", f"return one row (N, E, S, W) per view: shape ({n}, 4)")
     if probs.dtype.kind not in "fiu":
-        raise _fail(navigator, "shape", f"probabilities have dtype {probs.dtype}",
+        raise fail(navigator, "shape", f"probabilities have dtype {probs.dtype}",
                     "return real numbers (float64)")
 
 
-def _check_rows(navigator: Navigator, probs: np.ndarray) -> None:
+def check_rows(navigator: Navigator, probs: np.ndarray) -> None:
     rows = probs.astype(np.float64)
     for bad, detail, fix in _row_rules(navigator, rows):
         if bad.any():
             r = int(np.flatnonzero(bad)[0])
-            raise _fail(navigator, "rows", f"row {r} {detail(rows[r])}", fix)
+            raise fail(navigator, "rows", f"row {r} {detail(rows[r])}", fix)
 
 
 def _row_rules(navigator: Navigator, rows: np.ndarray) -> list[tuple[np.ndarray, Any, str]]:
@@ -241,20 +242,24 @@ def _predict(
     """``navigator.predict`` (sampled), its moves checked."""
     out = _call(navigator, prop, "predict", view, state, False, rng)
     if not isinstance(out, tuple) or len(out) != 2:
-        raise _fail(navigator, "predict", f"predict returned {type(out).__name__}, not a "
+        raise fail(navigator, "predict", f"predict returned {type(out).__name__}, not a "
                     "pair", "return (moves, next_state)")
     actions, state = out
-    n = len(view.obs)
+    check_moves(navigator, actions, len(view.obs))
+    return actions, state
+
+
+def check_moves(navigator: Navigator, actions: Any, n: int) -> None:
+    """One move per view, each 0..3, HALT or HOVER."""
     if not isinstance(actions, np.ndarray) or actions.shape != (n,):
         shape = getattr(actions, "shape", type(actions).__name__)
-        raise _fail(navigator, "predict", f"moves are {shape} for {n} views",
-                    f"return one move per view: a numpy array of shape ({n},)")
+        raise fail(navigator, "predict", f"moves are {shape} for {n} views",
+                   f"return one move per view: a numpy array of shape ({n},)")
     bad = ~np.isin(actions, np.arange(HOVER + 1))
     if bad.any():
         r = int(np.flatnonzero(bad)[0])
-        raise _fail(navigator, "predict", f"row {r} moves {actions[r].tolist()!r}",
-                    f"moves are 0..3 (N, E, S, W), {HALT} (halt) or {HOVER} (hover)")
-    return actions, state
+        raise fail(navigator, "predict", f"row {r} moves {actions[r].tolist()!r}",
+                   f"moves are 0..3 (N, E, S, W), {HALT} (halt) or {HOVER} (hover)")
 
 
 def _check_kept_rows(
@@ -264,7 +269,7 @@ def _check_kept_rows(
     """Rows not at ``index`` give what they gave without the reset."""
     r = _first_gap(got, untouched, kept)
     if r is not None:
-        raise _fail(navigator, "reset_state", f"after reset_state(state, index="
+        raise fail(navigator, "reset_state", f"after reset_state(state, index="
                     f"{index.tolist()}), row {r} (not in index) gives {_fmt(got[r])} instead "
                     f"of {_fmt(untouched[r])}", KEEP_FIX)
 
@@ -275,7 +280,7 @@ def _check_restarted_rows(
     """Rows at ``index`` give what a fresh ``initial_state`` gives."""
     r = _first_gap(got, fresh, index)
     if r is not None:
-        raise _fail(navigator, "reset_state", f"after reset_state(state, index="
+        raise fail(navigator, "reset_state", f"after reset_state(state, index="
                     f"{index.tolist()}), row {r} gives {_fmt(got[r])} where a fresh "
                     f"initial_state gives {_fmt(fresh[r])}", RESTART_FIX)
 
@@ -298,7 +303,7 @@ def _check_reset_stats(
     ):
         key = _first_difference(got, want, rows)
         if key is not None:
-            raise _fail(navigator, "reset_state", f"after reset_state(state, "
+            raise fail(navigator, "reset_state", f"after reset_state(state, "
                         f"index={index.tolist()}), episode_stats column {key!r} differs on "
                         f"rows {rows.tolist()}", fix)
 
@@ -306,7 +311,7 @@ def _check_reset_stats(
 def _stats(navigator: Navigator, state: Any, prop: str) -> dict[str, np.ndarray]:
     stats = _call(navigator, prop, "episode_stats", state)
     if not isinstance(stats, dict):
-        raise _fail(navigator, prop, f"episode_stats returned {type(stats).__name__}",
+        raise fail(navigator, prop, f"episode_stats returned {type(stats).__name__}",
                     "return a dict of per-episode columns ({} for none)")
     # A copy: a wrapper's stats may be views into its live memory.
     return copy.deepcopy(stats)
@@ -329,13 +334,15 @@ def _call(navigator: Navigator, prop: str, method: str, *args: Any) -> Any:
     """``navigator.method(*args)``; whatever it raises becomes a one-line refusal."""
     try:
         return getattr(navigator, method)(*args)
+    except (NavigatorContractError, ForeignFailure):
+        raise  # already one line naming the navigator (the guard's per-call checks)
     except Exception as exc:  # the navigator's own code: any failure breaks the contract
-        raise _fail(navigator, prop, f"{method} raised {type(exc).__name__}: {exc}",
+        raise fail(navigator, prop, f"{method} raised {type(exc).__name__}: {exc}",
                     f"make {method} run on a batch of {len(probe_layouts())} views of an "
                     f"{PROBE_SIZE[0]}x{PROBE_SIZE[1]} grid") from exc
 
 
-def _fail(navigator: Navigator, prop: str, detail: str, fix: str) -> NavigatorContractError:
+def fail(navigator: Navigator, prop: str, detail: str, fix: str) -> NavigatorContractError:
     name = getattr(navigator, "name", type(navigator).__name__)
     message = f"navigator {name!r} breaks the contract ({prop}): {detail}; {fix}"
     return NavigatorContractError(" ".join(message.split()))

@@ -39,6 +39,14 @@ class OnnxNavigator(Navigator):
         self.sha256 = sha256
         memory = metadata["assure.memory"]
         self.hidden = int(memory["hidden_size"]) if memory.get("kind") == "lstm" else 0
+        import onnxruntime
+
+        self.run_options = onnxruntime.RunOptions()
+
+    def cancel(self) -> None:
+        """Stop the graph running now (the time bound of assure.navigators.bound): a
+        graph runs in C, out of reach of Python's signals."""
+        self.run_options.terminate = True
 
     def initial_state(self, n: int, view: View) -> Any:
         if not self.hidden:
@@ -57,10 +65,11 @@ class OnnxNavigator(Navigator):
     def distribution(self, view: View, state: Any) -> tuple[np.ndarray, Any]:
         feed = {fmt.OBS: np.ascontiguousarray(view.obs, dtype=np.float32)}
         if not self.hidden:
-            (probs,) = self.session.run([fmt.PROBS], feed)
+            (probs,) = self.session.run([fmt.PROBS], feed, self.run_options)
             return probs.astype(np.float64), state
         feed[fmt.H], feed[fmt.C] = state
-        probs, h, c = self.session.run([fmt.PROBS, fmt.H_OUT, fmt.C_OUT], feed)
+        probs, h, c = self.session.run([fmt.PROBS, fmt.H_OUT, fmt.C_OUT], feed,
+                                       self.run_options)
         return probs.astype(np.float64), (h, c)
 
 
@@ -96,6 +105,7 @@ def _modules(path: Path) -> tuple[Any, Any]:
     except ImportError:
         raise InputError(f"--navigator {path}: onnx and onnxruntime are not installed; "
                          f"{fmt.INSTALL}") from None
+    onnxruntime.set_default_logger_severity(3)  # its C warnings would break the one line
     return onnx, onnxruntime
 
 

@@ -31,6 +31,7 @@ from typing import Any
 from assure.errors import InputError
 from assure.fileio import sha256_file
 from assure.navigators.base import Navigator
+from assure.navigators.bound import ForeignFailure, call_bounded
 
 GROUP = "assure.navigators"
 """Entry-point group a package registers its navigators under."""
@@ -69,7 +70,9 @@ def load_plugin(name: str) -> Navigator:
                          f"{GROUP}; write package.module:ClassName")
     cls = _import_class(name, spec)
     try:
-        navigator = cls()
+        navigator = call_bounded(f"--navigator {name!r}: {spec}()", cls)
+    except ForeignFailure:
+        raise
     except Exception as exc:  # the plugin's own code: any failure is the plugin's
         raise InputError(f"--navigator {name!r}: {spec}() raised {type(exc).__name__}: "
                          f"{exc}; the class must build with no arguments") from None
@@ -82,7 +85,10 @@ def load_plugin(name: str) -> Navigator:
 def _import_class(name: str, spec: str) -> type:
     module_name, _, class_name = spec.partition(":")
     try:
-        module = importlib.import_module(module_name)
+        module = call_bounded(f"--navigator {name!r}: import {module_name}",
+                              importlib.import_module, module_name)
+    except ForeignFailure:
+        raise
     except Exception as exc:  # ImportError, or the module's own code failing at import
         raise InputError(f"--navigator {name!r}: cannot import module {module_name!r} "
                          f"({type(exc).__name__}: {exc}); install it or add its folder to "

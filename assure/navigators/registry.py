@@ -17,6 +17,7 @@ from assure.fileio import sha256_file
 from assure.navigators import plugins
 from assure.navigators.base import Navigator
 from assure.navigators.contract import check_navigator
+from assure.navigators.guard import GuardedNavigator
 from assure.navigators.heuristic import HeuristicNavigator, RandomWalkNavigator
 from assure.navigators.planner import PlannerNavigator
 
@@ -116,11 +117,16 @@ def load_policy_folder(path: Path) -> Navigator:
 
 
 def checked(navigator: Navigator) -> Navigator:
-    """``navigator`` once it keeps the navigator contract (NavigatorContractError if not).
+    """``navigator`` behind the per-call guard, once it keeps the navigator contract
+    (NavigatorContractError if not).
 
-    What every loader of outside navigators returns through. The check flies eight 8x8
-    drones for about 15 steps: a few ms for a PPO policy folder, about 25 ms for a
-    PPO-LSTM one, beside 3-9 ms to load and hash it (measured on 2 shared cores).
+    What every loader of outside navigators returns through: the guard
+    (:mod:`assure.navigators.guard`) gives it its own copy of each view, checks every
+    output and bounds every call, during the probe and every evaluation after it. The
+    probe flies eight 8x8 drones for about 15 steps: a few ms for a PPO policy folder,
+    about 25 ms for a PPO-LSTM one, beside 3-9 ms to load and hash it (2 shared cores).
     """
-    check_navigator(navigator)
-    return navigator
+    guarded = navigator if isinstance(navigator, GuardedNavigator) else \
+        GuardedNavigator(navigator)
+    check_navigator(guarded)
+    return guarded

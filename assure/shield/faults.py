@@ -41,7 +41,7 @@ from typing import Any
 import numpy as np
 
 from assure.errors import InputError
-from assure.limits import MAX_GPS_SIGMA
+from assure.limits import MAX_GPS_SIGMA, ascii_float
 from assure.world.actions import HALT
 from assure.world.gridbatch import View, goal_direction
 
@@ -334,9 +334,10 @@ def _parse_item(item: str) -> tuple[str, float]:
             "(e.g. sensor-miss=0.05,wind=0.1)"
         )
     try:
-        value = float(text)
+        value = ascii_float(text)
     except ValueError:
-        raise InputError(f"--fault: {item!r}: the value must be a number") from None
+        raise InputError(f"--fault: {item!r}: the value must be a number in ASCII digits "
+                         "(e.g. wind=0.1)") from None
     if _KINDS[name][1] and not 0.0 <= value <= 1.0:
         raise InputError(f"--fault: {item!r} must be in [0, 1]")
     if not math.isfinite(value) or value < 0.0:

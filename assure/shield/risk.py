@@ -30,6 +30,7 @@ from typing import Any, Literal
 import numpy as np
 
 from assure.errors import FieldError
+from assure.limits import ascii_float
 
 ASSUMABLE = ("wind", "sensor-miss")
 """Disturbances the risk part can assume."""
@@ -94,7 +95,7 @@ def parse_assume(spec: str | None, delta: float = DEFAULT_DELTA,
                              "wind=0.05,sensor-miss=0.01")
         seen.add(name)
         try:
-            values[name] = float(text)
+            values[name] = ascii_float(text)
         except ValueError:
             raise FieldError("assume", spec,
                              f"{item.strip()!r}: the value must be a number") from None

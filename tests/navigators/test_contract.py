@@ -163,7 +163,7 @@ MUTANTS = {
                          ids=lambda nav: nav.name)
 def test_the_templates_of_the_mutants_keep_the_contract(navigator: Navigator) -> None:
     check_navigator(navigator)
-    assert checked(navigator) is navigator
+    assert checked(navigator).inner is navigator  # behind the per-call guard
 
 
 @pytest.mark.parametrize("mutant", MUTANTS)

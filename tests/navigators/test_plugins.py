@@ -29,7 +29,7 @@ def test_example_plugin_evaluates_through_the_cli(run_cli) -> None:
 
 def test_entry_point_name_loads_the_same_class() -> None:
     nav = make_navigator("wall-follower")
-    assert type(nav).__name__ == "WallFollower"
+    assert type(nav.inner).__name__ == "WallFollower"
     assert navigator_source("wall-follower", Path("."))[1]  # the module file's sha256
 
 

@@ -1,0 +1,146 @@
+"""Foreign code (plugins, ONNX graphs, imported models) run under a time bound per call.
+
+What a navigator from outside does is not assure's code: it may hang (an ONNX ``Loop`` of
+2^62 iterations, a plugin that sleeps), raise ``SystemExit`` (which would end the command
+with exit 0 having written nothing) or ``KeyboardInterrupt`` of its own. :func:`call_bounded`
+runs one call so that each of these becomes a :class:`ForeignFailure` (an InputError: exit
+2, one line), and a call that runs past MAX_NAVIGATOR_CALL_S is stopped.
+
+The bound is kept by one watchdog thread per process: it interrupts the main thread with
+SIGALRM (Python code), and calls the navigator's ``cancel`` hook (onnxruntime's
+``RunOptions.terminate``: a graph running in C never returns to Python). A bound against
+accidents and hostile models, not a sandbox: a plugin is code running in this process.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import signal
+import threading
+import time
+from collections.abc import Callable
+from typing import Any, TypeVar
+
+from assure import limits
+from assure.errors import InputError
+
+T = TypeVar("T")
+POLL_S = 0.05
+"""How often the watchdog looks at the clock: the bound is kept within this."""
+
+
+class ForeignFailure(InputError):
+    """Foreign code failed, hung or tried to end the process (exit 2, one line)."""
+
+
+class CallTimeout(BaseException):
+    """Raised in the main thread when a bounded call runs out of time.
+
+    A BaseException, so a plugin's own ``except Exception`` does not swallow it."""
+
+
+class _Watchdog:
+    """The per-process thread that stops a call once its deadline has passed."""
+
+    def __init__(self) -> None:
+        self.pid = os.getpid()
+        self.deadline = math.inf
+        self.cancel: Callable[[], Any] | None = None
+        self.fired = False
+        self.main = threading.main_thread().ident
+        threading.Thread(target=self._watch, name="assure-call-bound", daemon=True).start()
+
+    def _watch(self) -> None:
+        while True:
+            time.sleep(POLL_S)
+            if time.monotonic() > self.deadline:
+                self.fired = True
+                self._stop()
+
+    def _stop(self) -> None:
+        cancel = self.cancel
+        if cancel is not None:
+            try:
+                cancel()
+            except Exception:  # noqa: S110 - the signal below is the other way out
+                pass
+        if self.main is not None and signal.getsignal(signal.SIGALRM) is _on_alarm:
+            signal.pthread_kill(self.main, signal.SIGALRM)
+
+
+_watchdog: _Watchdog | None = None
+_user_interrupt: bool | None = None
+"""None: SIGINT not watched (every KeyboardInterrupt counts as the user's); else whether
+a real Ctrl-C has come."""
+
+
+def _on_alarm(signum: int, frame: Any) -> None:
+    if _watchdog is not None and _watchdog.fired and _watchdog.deadline < math.inf:
+        raise CallTimeout
+
+
+def _armed() -> _Watchdog:
+    """This process's watchdog (a forked worker starts its own) with SIGALRM handled."""
+    global _watchdog
+    if _watchdog is None or _watchdog.pid != os.getpid():
+        _watchdog = _Watchdog()
+    if threading.current_thread() is threading.main_thread() and \
+            signal.getsignal(signal.SIGALRM) in (signal.SIG_DFL, _on_alarm):
+        signal.signal(signal.SIGALRM, _on_alarm)
+    return _watchdog
+
+
+def watch_interrupts() -> None:
+    """Tell a real Ctrl-C (SIGINT) from a KeyboardInterrupt that foreign code raises.
+
+    Called by the CLI; without it every KeyboardInterrupt counts as the user's."""
+    global _user_interrupt
+
+    def on_sigint(signum: int, frame: Any) -> None:
+        global _user_interrupt
+        _user_interrupt = True
+        raise KeyboardInterrupt
+
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, on_sigint)
+        _user_interrupt = False
+
+
+def _is_users() -> bool:
+    return _user_interrupt is None or _user_interrupt
+
+
+def call_bounded(what: str, fn: Callable[..., T], *args: Any,
+                 cancel: Callable[[], Any] | None = None) -> T:
+    """``fn(*args)`` within MAX_NAVIGATOR_CALL_S; ``what`` names the call in errors.
+
+    Exceptions of ``fn`` pass through (callers name them); ``SystemExit``, a
+    ``KeyboardInterrupt`` the user did not send, and running out of time become a
+    ForeignFailure."""
+    dog = _armed()
+    outer = (dog.deadline, dog.cancel)
+    bound = limits.MAX_NAVIGATOR_CALL_S
+    dog.deadline, dog.cancel, dog.fired = time.monotonic() + bound, cancel, False
+    try:
+        return fn(*args)
+    except CallTimeout:
+        raise ForeignFailure(f"{what}: still running after {bound:g} s, the bound of one "
+                             "navigator call (docs/limits.md); make it return sooner") from None
+    except SystemExit as exc:
+        raise ForeignFailure(f"{what}: raised SystemExit({exc.code!r}) (foreign code may not "
+                             "end the process); raise an exception instead") from None
+    except KeyboardInterrupt:
+        if _is_users():
+            raise
+        raise ForeignFailure(f"{what}: raised KeyboardInterrupt without a Ctrl-C; raise an "
+                             "exception instead") from None
+    except Exception:
+        if dog.fired:  # onnxruntime's error on terminate: the bound stopped it
+            raise ForeignFailure(f"{what}: still running after {bound:g} s, the bound of one "
+                                 "navigator call (docs/limits.md); make it return "
+                                 "sooner") from None
+        raise
+    finally:
+        dog.deadline, dog.cancel = outer
+        dog.fired = False
