@@ -19,7 +19,7 @@ import numpy as np
 import yaml
 
 from assure.errors import InputError
-from assure.limits import MAX_INPUT_BYTES, MAX_JSON_DEPTH, MAX_YAML_ALIASES
+from assure.limits import MAX_INPUT_BYTES, MAX_INT_DIGITS, MAX_JSON_DEPTH, MAX_YAML_ALIASES
 
 _KINDS = ((stat.S_ISFIFO, "a FIFO (named pipe)"), (stat.S_ISCHR, "a character device"),
           (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
@@ -59,12 +59,7 @@ def read_bytes(path: str | os.PathLike[str], what: str = "file") -> bytes:
 
 def read_text(path: str | os.PathLike[str], what: str = "file") -> str:
     """A regular file's UTF-8 text (see :func:`read_bytes`); other encodings refused."""
-    data = read_bytes(path, what)
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise InputError(f"{path}: not UTF-8 text (byte 0x{data[exc.start]:02x} at offset "
-                         f"{exc.start}); save it as UTF-8") from None
+    return decode_utf8(read_bytes(path, what), str(path))
 
 
 _STRING = re.compile(r'"(?:[^"\\]|\\.)*"', re.DOTALL)
@@ -85,13 +80,35 @@ def check_json_depth(text: str, where: str) -> None:
                          f"{MAX_JSON_DEPTH} (docs/limits.md)")
 
 
-def parse_json(text: str, where: str) -> Any:
-    """JSON ``text`` parsed, refusing nesting beyond MAX_JSON_DEPTH (``where`` names it)."""
+def parse_json(text: str | bytes, where: str) -> Any:
+    """JSON ``text`` parsed, refusing nesting beyond MAX_JSON_DEPTH and numbers beyond
+    Python's digit limit (``where`` names it). Bytes must be UTF-8."""
+    if isinstance(text, bytes):
+        text = decode_utf8(text, where)
     check_json_depth(text, where)
     try:
         return json.loads(text)
     except json.JSONDecodeError as exc:
         raise InputError(f"{where}:{exc.lineno}: not valid JSON ({exc.msg})") from None
+    except ValueError as exc:  # int('9' * 4301): Python's int-conversion limit
+        raise InputError(f"{where}: {digits_message(exc)}") from None
+    except RecursionError:
+        raise InputError(f"{where}: JSON nested too deep to read (docs/limits.md)") from None
+
+
+def digits_message(exc: ValueError) -> str:
+    """The refusal of a number beyond Python's digit limit (the ValueError it raised)."""
+    return (f"a number of more than {MAX_INT_DIGITS:,} digits, Python's limit; no field "
+            "needs one (docs/limits.md)")
+
+
+def decode_utf8(data: bytes, where: str) -> str:
+    """``data`` as UTF-8 text; InputError naming the first bad byte otherwise."""
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{where}: not UTF-8 text (byte 0x{data[exc.start]:02x} at offset "
+                         f"{exc.start}); save it as UTF-8") from None
 
 
 def read_json(path: str | os.PathLike[str], what: str = "JSON file") -> Any:
@@ -146,6 +163,8 @@ def parse_yaml(text: str, where: str, loader: type[yaml.SafeLoader] = UniqueKeyL
         raise InputError(f"{where}: not valid YAML: {str(exc).splitlines()[0]}") from None
     except RecursionError:
         raise InputError(f"{where}: YAML nested too deep to read (docs/limits.md)") from None
+    except ValueError as exc:  # an int of more than 4300 digits
+        raise InputError(f"{where}: {digits_message(exc)}") from None
 
 
 def read_yaml(path: str | os.PathLike[str], what: str = "YAML file") -> Any:

@@ -135,15 +135,40 @@ def run(args: argparse.Namespace) -> int:
 
 def _resume(args: argparse.Namespace) -> int:
     from assure.training.checkpoint import read_checkpoint
-    from assure.training.loop import TrainOptions
 
     if args.algo is not None or args.seeds is not None or args.init_from is not None:
         raise InputError("--resume DIR: the run's options come from its checkpoint; "
                          "give no --algo, --seeds or --init-from")
     ckpt = read_checkpoint(args.resume)
     header = {k: ckpt.meta[k] for k in ("options", "command", "eval_episodes")}
-    options = TrainOptions.from_meta(header["options"])
+    options = _resumed_options(header, f"{args.resume}/checkpoint/state.json")
     return _train_and_write(args.resume, options, header, ckpt, not args.no_progress)
+
+
+def _resumed_options(header: dict[str, Any], where: str) -> Any:
+    """The options a checkpoint records, held to the limits the command line is (the file
+    may have been edited: seed -1, 10^9 evaluation episodes)."""
+    from assure.training.loop import TrainOptions
+
+    meta = header["options"]
+    try:
+        options = TrainOptions.from_meta(meta)
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:
+        raise InputError(f"{where}: field 'options' cannot be read ({type(exc).__name__}: "
+                         f"{exc}); the checkpoint is damaged: start afresh") from None
+    if options.algo not in ("ppo", "ppo-lstm"):
+        raise InputError(f"{where}: options.algo {options.algo!r} is not ppo or ppo-lstm")
+    for value, what in ((options.seed, "seed"), (options.memory, "memory")):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, int)):
+            raise InputError(f"{where}: options.{what} {value!r} is not a whole number")
+    limits.check_seed(options.seed, f"{where}: options.seed")
+    if options.memory is not None:
+        limits.check_int(options.memory, f"{where}: options.memory", 1, MAX_MEMORY)
+    limits.check_int(header["eval_episodes"], f"{where}: eval_episodes", 0, limits.MAX_EPISODES)
+    if options.time_budget_s is not None:
+        limits.check_positive(float(options.time_budget_s), f"{where}: options.time_budget_s",
+                              limits.MAX_BUDGET_S)
+    return options
 
 
 def _train_and_write(out: str, options: Any, header: dict[str, Any], ckpt: Any,

@@ -10,14 +10,13 @@ Runs batched like the torch path, one thread (the policies are tiny).
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from assure.errors import InputError, IntegrityError
-from assure.inputs import read_bytes
+from assure.inputs import parse_json, read_bytes
 from assure.navigators import onnx_format as fmt
 from assure.navigators.base import Navigator
 from assure.world.gridbatch import View
@@ -124,9 +123,9 @@ def read_metadata(model: Any, path: Path) -> dict[str, Any]:
         raise IntegrityError(f"{path}: metadata lacks {', '.join(missing)}; not an assure "
                              f"export, so nothing says it fits the Grid-World: {fix}")
     try:
-        meta = {k: json.loads(props[k]) for k in fmt.KEYS}
-    except ValueError:
-        raise IntegrityError(f"{path}: metadata values are not JSON; {fix}") from None
+        meta = {k: parse_json(props[k], f"{path}: metadata {k}") for k in fmt.KEYS}
+    except InputError as exc:
+        raise IntegrityError(f"{exc}; {fix}") from None
     if meta["assure.format"] != fmt.FORMAT:
         raise IntegrityError(f"{path}: metadata format {meta['assure.format']!r} unknown; "
                              f"expected {fmt.FORMAT}: {fix}")
@@ -205,8 +204,8 @@ def _check_sidecar(path: Path, sha256: str) -> None:
     if not sidecar.is_file():
         return
     try:
-        record = json.loads(read_bytes(sidecar, "ONNX sidecar manifest"))
-    except (ValueError, UnicodeDecodeError):
+        record = parse_json(read_bytes(sidecar, "ONNX sidecar manifest"), str(sidecar))
+    except InputError:
         record = None
     if not isinstance(record, dict) or record.get("format") != fmt.SIDECAR_FORMAT:
         raise IntegrityError(f"{sidecar}: not an {fmt.SIDECAR_FORMAT} manifest; re-export "

@@ -82,6 +82,10 @@ def load_marked(path: str | Path) -> Any:
         raise InputError(f"{where}: YAML syntax: {exc}; fix the YAML") from None
     except RecursionError:
         raise InputError(f"{where}: YAML nested too deep to read (docs/limits.md)") from None
+    except ValueError as exc:  # an int of more than 4300 digits
+        from assure.inputs import digits_message
+
+        raise InputError(f"{where}: {digits_message(exc)}") from None
 
 
 def line_of(data: Any, loc: Sequence[Any]) -> int:

@@ -10,7 +10,6 @@ most one rollout's worth of steps since the last checkpoint is retrained).
 
 from __future__ import annotations
 
-import json
 import shutil
 import time
 from dataclasses import dataclass
@@ -18,10 +17,11 @@ from pathlib import Path
 from typing import Any
 
 import torch as th
-from safetensors.torch import load_file, save
+from safetensors.torch import load, save
 
 from assure.errors import InputError
 from assure.fileio import atomic_write_bytes, atomic_write_json
+from assure.inputs import read_bytes, read_json
 
 FOLDER = "checkpoint"
 STATE = "state.json"
@@ -80,20 +80,54 @@ def read_checkpoint(out: str | Path) -> Checkpoint:
     """The checkpoint under ``out``; InputError saying what is missing if there is none."""
     folder = checkpoint_dir(out)
     path = folder / STATE
-    try:
-        meta = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
+    if not path.exists() and not path.is_symlink():
         raise InputError(f"--resume {out}: no {path}; give the --out folder of a run that "
-                         "was stopped before it finished") from None
-    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read ({exc})") from None
-    if meta.get("format") != FORMAT:
-        raise InputError(f"{path}: format {meta.get('format')!r}, expected {FORMAT!r}")
+                         "was stopped before it finished")
+    # A file this project wrote, read back as untrusted input: bounded (a FIFO or a link to
+    # /dev/zero is refused), and every field a resume uses is checked before it is used.
+    meta = read_json(path, "checkpoint state")
+    check_state(meta, path)
     try:
-        tensors = load_file(str(folder / TENSORS))
+        tensors = load(read_bytes(folder / TENSORS, "checkpoint tensors"))
     except (OSError, ValueError, RuntimeError) as exc:  # SafetensorError is a ValueError-like
         raise InputError(f"{folder / TENSORS}: cannot read ({exc})") from None
     return Checkpoint(meta, tensors)
+
+
+STATE_FIELDS: dict[str, type | tuple[type, ...]] = {
+    "format": str, "options": dict, "command": str, "eval_episodes": int, "lesson": int,
+    "num_timesteps": int, "total_steps": int, "draws": (dict, list), "log": (dict, list),
+    "summaries": list, "elapsed_s": (int, float), "param_groups": list,
+}
+"""What a resume reads from state.json, and the JSON type of each."""
+
+
+def check_state(meta: Any, path: Path) -> None:
+    """InputError naming the first field of ``meta`` a resume could not use as it is."""
+    fix = "the checkpoint is damaged: start the run afresh with a new --out"
+    if not isinstance(meta, dict):
+        raise InputError(f"{path}: a JSON {type(meta).__name__}, not an object; {fix}")
+    if meta.get("format") != FORMAT:
+        raise InputError(f"{path}: format {meta.get('format')!r}, expected {FORMAT!r}")
+    for key, kind in STATE_FIELDS.items():
+        value = meta.get(key)
+        if isinstance(value, bool) or not isinstance(value, kind):
+            raise InputError(f"{path}: field {key!r} is {_kind(value)}, not "
+                             f"{_kind_names(kind)}; {fix}")
+    if "run" in meta and not isinstance(meta["run"], dict):
+        raise InputError(f"{path}: field 'run' is {_kind(meta['run'])}, not an object; {fix}")
+    for key in ("lesson", "num_timesteps", "total_steps", "eval_episodes"):
+        if meta[key] < 0:
+            raise InputError(f"{path}: field {key!r} is {meta[key]}, below 0; {fix}")
+
+
+def _kind(value: Any) -> str:
+    return "missing" if value is None else f"a {type(value).__name__}"
+
+
+def _kind_names(kind: type | tuple[type, ...]) -> str:
+    kinds = kind if isinstance(kind, tuple) else (kind,)
+    return " or ".join(k.__name__ for k in kinds)
 
 
 def restore_model(model: Any, ckpt: Checkpoint) -> None:

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import base64
 import io
-import json
 import pickle
 import pickletools
 import zipfile
@@ -27,6 +26,7 @@ import torch as th
 
 from assure.errors import InputError, IntegrityError
 from assure.fileio import sha256_file
+from assure.inputs import parse_json
 from assure.limits import MAX_INPUT_BYTES
 from assure.training import trust
 from assure.training.artifact import save_weights, write_manifest
@@ -77,9 +77,9 @@ def _read_zip(path: Path) -> tuple[dict[str, Any], dict[str, th.Tensor]]:
             raise InputError(f"{path}: not an SB3 model (no {', '.join(missing)} inside); {FIX}")
         data_bytes, policy_bytes = (_member(archive, n, path) for n in ("data", "policy.pth"))
     try:
-        data = json.loads(data_bytes)
-    except (ValueError, UnicodeDecodeError):
-        raise InputError(f"{path}: its data entry is not JSON; not an SB3 model: {FIX}") from None
+        data = parse_json(data_bytes, f"{path}: data")
+    except InputError as exc:
+        raise InputError(f"{exc}; its data entry must be SB3's JSON: {FIX}") from None
     if not isinstance(data, dict):
         raise InputError(f"{path}: its data entry is not a JSON object; {FIX}")
     return data, _weights(policy_bytes, path)

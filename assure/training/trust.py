@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import hashlib
 import hmac
-import json
 import os
 from pathlib import Path
 from typing import Any
@@ -25,7 +24,7 @@ import torch as th
 
 from assure.errors import InputError, IntegrityError
 from assure.fileio import atomic_write_json
-from assure.inputs import read_bytes
+from assure.inputs import parse_json, read_bytes
 
 OBSERVATION_SHAPE = [6]
 """The Grid-World's observation: blocked N, E, S, W, then dx, dy."""
@@ -124,8 +123,8 @@ def verify_signature(folder: str | Path, key: bytes) -> None:
         raise IntegrityError(f"{path}: missing; a signing key is set ({KEY_ENV}) so policies "
                              "must be signed: sign it with assure sign-policy")
     try:
-        record = json.loads(read_bytes(path, "signature"))
-    except (ValueError, UnicodeDecodeError):
+        record = parse_json(read_bytes(path, "signature"), str(path))
+    except InputError:
         record = None
     if not isinstance(record, dict) or record.get("scheme") != SCHEME:
         raise IntegrityError(f"{path}: not an {SCHEME} signature; re-sign the policy")

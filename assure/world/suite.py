@@ -9,7 +9,7 @@ from pathlib import Path
 
 from assure.errors import InputError, LayoutError
 from assure.fileio import atomic_write_text, read_input_text
-from assure.inputs import check_json_depth
+from assure.inputs import check_json_depth, digits_message
 from assure.world.layout import Layout
 
 
@@ -24,6 +24,8 @@ def load_suite(path: str | os.PathLike[str]) -> list[Layout]:
         data = json.loads(text)
     except json.JSONDecodeError as exc:
         raise LayoutError(f"{path}: not valid JSON at line {exc.lineno}: {exc.msg}") from None
+    except ValueError as exc:  # Python's int-conversion digit limit
+        raise LayoutError(f"{path}: {digits_message(exc)}") from None
     except InputError as exc:
         raise LayoutError(str(exc)) from None
     if isinstance(data, dict) and "layouts" in data:
@@ -44,6 +46,8 @@ def _parse_lines(path: Path, text: str) -> list[Layout]:
             data = json.loads(line)
         except json.JSONDecodeError as exc:
             raise LayoutError(f"{path}: line {lineno} is not valid JSON: {exc.msg}") from None
+        except ValueError as exc:
+            raise LayoutError(f"{path}: line {lineno}: {digits_message(exc)}") from None
         except InputError as exc:
             raise LayoutError(str(exc)) from None
         layouts.append(Layout.from_dict(data, f"{path}: line {lineno}"))
