@@ -2,18 +2,24 @@
 
 A command calls :func:`check_file_target` / :func:`check_dir_target` for every path it
 will write before it evaluates anything, so an unwritable path is one line at once, not a
-traceback after an hour. :class:`CreatedGuard` removes, when the run is refused
-(an AssureError), every path under the watched folders that did not exist when it began:
-a refused run leaves nothing half-written behind.
+traceback after an hour. The same calls take the command's ``inputs``: an output that
+resolves to one of them (the same path, a link to it, a hard link, or a place inside an
+input folder) is refused, so no command can destroy what it reads. Files a command writes
+that the user did not name (``report``'s summary.md beside report.html) go through
+:func:`check_unnamed_outputs`: an existing one is refused unless ``--force``.
+:class:`CreatedGuard` removes, when the run is refused (an AssureError), every path under
+the watched folders that did not exist when it began: a refused run leaves nothing
+half-written behind.
 """
 
 from __future__ import annotations
 
+import errno
 import os
 import shutil
 import stat
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from types import TracebackType
 from typing import TypeVar
@@ -25,7 +31,7 @@ T = TypeVar("T")
 
 def _nearest_existing(path: Path) -> Path:
     probe = path
-    while not probe.exists() and probe != probe.parent:
+    while _status(probe, "output") is None and probe != probe.parent:
         probe = probe.parent
     return probe
 
@@ -50,25 +56,94 @@ def _probe(folder: Path, what: str) -> None:
     os.unlink(name)
 
 
-def check_file_target(path: str | os.PathLike[str] | None, what: str) -> None:
-    """``path`` can be written as a file (None: nothing to check)."""
+PathLike = str | os.PathLike[str]
+
+
+def _status(path: Path, what: str) -> os.stat_result | None:
+    """``path``'s status (None: absent); a name the OS refuses is one line."""
+    try:
+        return os.stat(path)
+    except FileNotFoundError:
+        return None
+    except OSError as exc:  # ENAMETOOLONG, ELOOP, ENOTDIR, EACCES: Path.exists raises them
+        reason = "file name too long" if exc.errno == errno.ENAMETOOLONG else exc.strerror
+        raise InputError(f"{what} {path}: {reason}; choose another path") from None
+
+
+def _same(out: Path, given: Path, info: os.stat_result | None) -> bool:
+    """Whether writing ``out`` would write over (or into) the input ``given``."""
+    try:
+        target, source = out.resolve(), given.resolve()
+    except (OSError, RuntimeError):
+        return False
+    if target == source or source in target.parents:
+        return True
+    try:
+        mine = os.stat(out)
+    except OSError:
+        return False
+    return info is not None and (mine.st_dev, mine.st_ino) == (info.st_dev, info.st_ino)
+
+
+def check_not_inputs(path: PathLike | None, what: str,
+                     inputs: Iterable[PathLike | None] = ()) -> None:
+    """``path`` is none of ``inputs`` (files, or folders it would write into)."""
+    if path is None:
+        return
+    out = Path(path)
+    for given in inputs:
+        if given is None:
+            continue
+        source = Path(given)
+        try:
+            info = os.stat(source)
+        except OSError:
+            info = None
+        if _same(out, source, info):
+            inside = info is not None and stat.S_ISDIR(info.st_mode)
+            how = "is inside the input folder" if inside else "is the input"
+            raise InputError(f"{what} {out}: {how} {source}; writing it would destroy what "
+                             "the command reads: choose another path")
+
+
+def check_file_target(path: PathLike | None, what: str,
+                      inputs: Iterable[PathLike | None] = ()) -> None:
+    """``path`` can be written as a file, and is none of ``inputs`` (None: nothing)."""
     if path is None:
         return
     path = Path(path)
-    if path.is_dir():
+    info = _status(path, what)
+    if info is not None and stat.S_ISDIR(info.st_mode):
         raise InputError(f"{what} {path}: is a folder; give a file name inside it")
-    if path.exists() and not stat.S_ISREG(path.stat().st_mode):
+    if info is not None and not stat.S_ISREG(info.st_mode):
         raise InputError(f"{what} {path}: exists and is not a regular file; choose another")
+    check_not_inputs(path, what, inputs)
     _check_parent(path, what)
 
 
-def check_dir_target(path: str | os.PathLike[str] | None, what: str) -> None:
-    """``path`` is, or can be made, a writable folder (None: nothing to check)."""
+def check_unnamed_outputs(paths: Iterable[PathLike], what: str, force: bool,
+                          inputs: Iterable[PathLike | None] = ()) -> None:
+    """Files a command writes beside what the user named: none is an input, and none
+    exists unless ``force`` (it may be the user's own file of that name)."""
+    inputs = list(inputs)
+    for path in map(Path, paths):
+        check_file_target(path, what, inputs)
+        if _status(path, what) is not None and not force:
+            raise InputError(f"{what}: would also write {path}, which exists; add --force to "
+                             "replace it, or choose another folder")
+
+
+def check_dir_target(path: PathLike | None, what: str,
+                     inputs: Iterable[PathLike | None] = ()) -> None:
+    """``path`` is, or can be made, a writable folder that is none of ``inputs`` and lies
+    inside none of them (None: nothing to check)."""
     if path is None:
         return
     path = Path(path)
-    if path.exists():
-        if not path.is_dir():
+    info = _status(path, what)
+    check_not_inputs(path, what, inputs)
+    if info is not None:
+        if not stat.S_ISDIR(info.st_mode):
             raise InputError(f"{what} {path}: exists and is not a folder; choose another path")
         _probe(path, f"{what} {path}")
         return
@@ -137,13 +212,19 @@ def _remove_new_parents(root: Path, before: set[Path]) -> None:
             return
 
 
-def check_new_folder(path: str | os.PathLike[str], what: str, force: bool) -> None:
-    """``path`` can become a new folder: absent, or present and ``force`` given."""
+def check_new_folder(path: PathLike, what: str, force: bool,
+                     inputs: Iterable[PathLike | None] = ()) -> None:
+    """``path`` can become a new folder: absent, or present and ``force`` given; with
+    ``force`` it is replaced whole, so no input may lie inside it."""
     path = Path(path)
-    if path.exists() and not force:
+    if _status(path, what) is not None and not force:
         raise InputError(f"{what} {path}: already exists; add --force to replace it, or "
                          "choose another path")
-    check_dir_target(path, what)
+    check_dir_target(path, what, inputs)
+    for given in inputs:
+        if given is not None and _same(Path(given), path, None):
+            raise InputError(f"{what} {path}: holds the input {given}; replacing the folder "
+                             "would destroy it: choose another path")
 
 
 def replace_folder(target: str | os.PathLike[str], write: Callable[[Path], T]) -> T:

@@ -7,6 +7,7 @@ from typing import Any
 from assure.campaign.context import CampaignContext, Found
 from assure.campaign.plan import PreparedSuite, navigator_fields
 from assure.campaign.suites import evaluated_layouts
+from assure.fileio import input_name
 from assure.navigators.registry import BASELINES, navigator_source
 from assure.world.suite import load_suite
 
@@ -54,11 +55,12 @@ def distinctness(ctx: CampaignContext, suites: list[PreparedSuite]) -> Found:
         if not test:
             test.extend(evaluated_layouts(ctx, suites))
         found = check_distinct(spec, test, thresholds, limit=limit).to_dict()
-        # Named relative to the root: the evidence must not depend on where it was made.
-        return {**found, "train_source": spec.relative_to(root).as_posix()}
+        # Named relative to the root (the evidence must not depend on where it was made);
+        # a candidate's folder outside the root is named as given.
+        return {**found, "train_source": input_name(spec, root)}
 
     tested = [_evaluated_inputs(ctx), [s.sha256 for s in suites], repr(thresholds), limit]
-    reports = {spec.relative_to(root).as_posix():
+    reports = {input_name(spec, root):
                ctx.cached("distinctness", [_sha(spec), *tested], lambda s=spec: one(s))
                for spec in specs}
     return Found(reports, notes)

@@ -43,7 +43,7 @@ def _run(args: argparse.Namespace) -> int:
         raise InputError(f"--examples {args.examples}: must be 0 or more")
     limits.check_workers(args.workers)
     limits.check_int(args.examples, "--examples", 0, 1000)
-    check_file_target(args.out, "--out")
+    check_file_target(args.out, "--out", inputs=[args.train, args.test, args.thresholds])
     thresholds = _thresholds(args.thresholds)
     test = load_suite(args.test)
     if not test:

@@ -45,7 +45,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="route part's steps of detour per unit of -log(survival) (default 120; "
                         "higher: fewer wind collisions, longer paths)")
     p.add_argument("--fault", default=None, help="fault models, e.g. sensor-miss=0.05,wind=0.1")
-    p.add_argument("--records", default=None, help="write per-episode records (JSON Lines) here")
+    p.add_argument("--records", default=None, metavar="FILE",
+                   help="write per-episode records (JSON Lines) to this file (never one of "
+                   "the inputs)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=run)
 
@@ -63,7 +65,7 @@ def _check_args(args: argparse.Namespace) -> None:
         raise InputError("--episodes: goes with --size; a --suite runs each of its layouts once")
     limits.check_seed(args.seed)
     limits.check_int(args.max_steps, "--max-steps", 1, limits.MAX_STEPS)
-    check_file_target(args.records, "--records")
+    check_file_target(args.records, "--records", inputs=[args.suite, args.navigator])
 
 
 def run(args: argparse.Namespace) -> int:

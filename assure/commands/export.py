@@ -19,7 +19,8 @@ from assure.outputs import CreatedGuard, check_dir_target, check_file_target
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("export", help="export a policy folder as ONNX (+ sidecar manifest)")
     p.add_argument("policy", help="policy folder (holding manifest.json)")
-    p.add_argument("--onnx", required=True, help="the ONNX file to write (OUT.onnx)")
+    p.add_argument("--onnx", required=True, help="the ONNX file to write (OUT.onnx); also "
+                   "writes OUT.onnx.json, its sidecar manifest, beside it")
     p.set_defaults(run=run_export)
 
     p = sub.add_parser("equivalence",
@@ -50,8 +51,8 @@ def run_export(args: argparse.Namespace) -> int:
         raise InputError(f"--onnx {out}: name the file OUT.onnx (the suffix says what it is)")
     from assure.navigators.onnx_format import sidecar_path
 
-    check_file_target(out, "--onnx")
-    check_file_target(sidecar_path(out), "--onnx sidecar")
+    check_file_target(out, "--onnx", inputs=[args.policy])
+    check_file_target(sidecar_path(out), "--onnx sidecar", inputs=[args.policy])
     _need_onnx("--onnx")
     from assure.training.export_onnx import export_onnx
 
@@ -103,7 +104,8 @@ def run_equivalence(args: argparse.Namespace) -> int:
     tolerance = DEFAULT_TOLERANCE if args.tolerance is None else args.tolerance
     if not 0 <= tolerance < 1:
         raise InputError(f"--tolerance {tolerance}: give a number in [0, 1), e.g. 1e-5")
-    check_file_target(args.out, "--out")
+    check_file_target(args.out, "--out", inputs=[args.policy, args.model,
+                                                 _sidecar(args.model)])
     options = EquivalenceOptions(_configurations(args.config), args.episodes, args.seed,
                                  tolerance=tolerance)
     found = equivalence_evidence(args.policy, args.model, options)
@@ -111,6 +113,12 @@ def run_equivalence(args: argparse.Namespace) -> int:
         atomic_write_json(args.out, found)
     print(strict_json.dumps(found, sort_keys=True) if args.json else _text(found))
     return 0 if found["equivalent"] else CheckFailed.exit_code
+
+
+def _sidecar(model: str) -> Path:
+    from assure.navigators.onnx_format import sidecar_path
+
+    return sidecar_path(Path(model))
 
 
 def _text(found: dict) -> str:
@@ -134,7 +142,7 @@ def run_import(args: argparse.Namespace) -> int:
     out = Path(args.out)
     if out.exists():
         raise InputError(f"--out {out}: exists; choose a new folder (imports never overwrite)")
-    check_dir_target(out, "--out")
+    check_dir_target(out, "--out", inputs=[args.model])
     with CreatedGuard(out):
         manifest = import_sb3(args.model, out)
     print(f"imported {args.model} ({manifest['algorithm']}) to {out}")

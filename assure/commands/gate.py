@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 from assure.errors import InputError
 from assure.gate import run_gate
@@ -23,7 +24,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     g.add_argument("--baseline", default=None, metavar="RELEASE",
                    help="the release the candidate would replace (a folder assure release "
                    "made); its candidate is the one release.json names")
-    g.add_argument("--junit", default=None, help="write JUnit XML here")
+    g.add_argument("--junit", default=None, metavar="FILE",
+                   help="write JUnit XML to this file (never one of the evidence's files)")
     g.add_argument("--root", default=".", help="project root the evidence inputs resolve from")
     _proof_arguments(g)
     g.set_defaults(run=run_gate_command)
@@ -63,8 +65,17 @@ def recheck_options(args: argparse.Namespace) -> RecheckOptions:
     return RecheckOptions(n_units=args.recheck, seconds=args.recheck_seconds)
 
 
+def evidence_inputs(evidence: str, baseline: str | None) -> list[Path]:
+    """What the gate reads: the evidence's files and the baseline release folder (no
+    output may be one of them, or lie inside the release)."""
+    return [*(Path(evidence) / n for n in ("evidence.json", "results.json")),
+            *([Path(baseline)] if baseline else [])]
+
+
 def run_gate_command(args: argparse.Namespace) -> int:
-    check_file_target(args.junit, "--junit")  # before any work: never a late traceback
+    # Before any work (never a late traceback), and never over the evidence it judges.
+    check_file_target(args.junit, "--junit", inputs=evidence_inputs(args.evidence,
+                                                                    args.baseline))
     result = run_gate(args.evidence, args.candidate, args.baseline, root=args.root,
                       recheck=recheck_options(args), trusted_key=args.trusted_key)
     if args.junit:
@@ -90,7 +101,8 @@ def run_gate_command(args: argparse.Namespace) -> int:
 
 
 def run_release(args: argparse.Namespace) -> int:
-    check_dir_target(args.out, "--out")
+    check_dir_target(args.out, "--out", inputs=[args.candidate.partition("@")[0],
+                                                *evidence_inputs(args.evidence, args.baseline)])
     target = release(args.candidate, args.evidence, args.out, root=args.root,
                      baseline_dir=args.baseline, first_release=args.first_release,
                      recheck=recheck_options(args), trusted_key=args.trusted_key)

@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from assure.errors import InputError
-from assure.outputs import check_file_target
+from assure.outputs import check_file_target, check_unnamed_outputs
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -30,7 +30,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     report = sub.add_parser("report", help="render the HTML safety report from a campaign folder")
     report.add_argument("--evidence", required=True, metavar="DIR",
                         help="folder holding results.json and evidence.json")
-    report.add_argument("--out", required=True, metavar="FILE", help="HTML file to write")
+    report.add_argument("--out", required=True, metavar="FILE",
+                        help="HTML file to write; summary.md and argument.gsn.yaml are written "
+                        "beside it (same folder) when the evidence is there")
+    report.add_argument("--force", action="store_true",
+                        help="replace summary.md and argument.gsn.yaml beside --out if they "
+                        "exist (--out itself is always replaced)")
     report.add_argument("--ffa", help="FFA YAML (default: the shipped one)")
     report.add_argument("--requirements", help="requirements YAML (default: the one the "
                         "evidence names, else the shipped one)")
@@ -92,12 +97,16 @@ def run_report(args: argparse.Namespace) -> int:
     """Render DIR/results.json + DIR/evidence.json to one HTML file, with summary.md and
     argument.gsn.yaml beside it."""
     from assure.gate.release_diff import release_diff
-    from assure.report.bundle import write_report_bundle
+    from assure.report.bundle import GSN, SUMMARY, write_report_bundle
     from assure.safety import load_evidence
 
-    check_file_target(args.out, "--out")
     folder = Path(args.evidence)
     results_path, evidence_path = folder / "results.json", folder / "evidence.json"
+    inputs = [results_path, evidence_path, args.ffa, args.requirements, args.baseline]
+    check_file_target(args.out, "--out", inputs=inputs)
+    beside = Path(args.out).parent
+    if evidence_path.is_file():  # only then are they written
+        check_unnamed_outputs([beside / SUMMARY, beside / GSN], "--out", args.force, inputs)
     if not results_path.is_file() and not evidence_path.is_file():
         raise InputError(f"--evidence: {folder} holds neither results.json nor evidence.json; "
                          "give a campaign output folder")

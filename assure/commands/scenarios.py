@@ -70,7 +70,7 @@ def _register_falsify(sub: argparse._SubParsersAction) -> None:
 def run_generate(args: argparse.Namespace) -> int:
     from assure.scenarios import generate_suite
 
-    check_file_target(args.out, "--out")
+    check_file_target(args.out, "--out", inputs=[args.suite])
     layouts = generate_suite(args.suite)
     path = save_suite(args.out, layouts)
     families = sorted({lay.tags[0] for lay in layouts if lay.tags})
@@ -81,7 +81,7 @@ def run_generate(args: argparse.Namespace) -> int:
 def run_coverage(args: argparse.Namespace) -> int:
     from assure.scenarios import coverage_report, fill_gaps
 
-    check_file_target(args.fill_gaps, "--fill-gaps")
+    check_file_target(args.fill_gaps, "--fill-gaps", inputs=[args.file, args.suite])
     limits.check_seed(args.seed)
     layouts = load_suite(args.file)
     report = coverage_report(layouts, args.suite)
@@ -176,8 +176,8 @@ def _check_falsify_args(args: argparse.Namespace) -> None:
     if args.budget is not None:  # an optional wall-clock guard (the budget is episodes)
         limits.check_positive(args.budget, "--budget", limits.MAX_BUDGET_S)
     limits.check_seed(args.seed)
-    check_file_target(args.out, "--out")
-    check_file_target(args.summary, "--summary")
+    check_file_target(args.out, "--out", inputs=[args.navigator])
+    check_file_target(args.summary, "--summary", inputs=[args.navigator])
     check_dir_target(args.pictures, "--pictures")
     paths = [Path(p).absolute() for p in (args.out, args.summary) if p]
     if len(set(paths)) != len(paths):
