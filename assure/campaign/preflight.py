@@ -15,13 +15,14 @@ from assure.campaign.config import CampaignConfig
 from assure.campaign.plan import available_navigators
 from assure.errors import InputError
 from assure.navigators.registry import BASELINES
-from assure.outputs import check_dir_target
+from assure.outputs import check_dir_target, check_not_inputs
 
 
 def preflight(cfg: CampaignConfig, root: Path, out_dir: Path, backend: str | None,
-              workers: int | None) -> None:
+              workers: int | None, config_path: Path | None = None) -> None:
     """InputError naming the first problem; nothing is written."""
     check_dir_target(out_dir, "--out")
+    check_outputs(cfg, root, out_dir, config_path)
     get_backend(backend or cfg.backend)
     if workers is not None:
         limits.check_workers(workers)
@@ -30,6 +31,27 @@ def preflight(cfg: CampaignConfig, root: Path, out_dir: Path, backend: str | Non
         _check_navigator(name, root)
     _check_suites(cfg, root)
     _check_safety_files(cfg, root)
+
+
+def campaign_inputs(cfg: CampaignConfig, root: Path) -> list[Path]:
+    """Every file and folder a campaign reads (none of its outputs may be one)."""
+    named = [*(e.file or e.generate for e in cfg.suites), cfg.coverage_suite, cfg.ffa,
+             cfg.requirements, *cfg.distinctness_train,
+             *(e.name for e in cfg.navigators if e.name not in BASELINES),
+             *(c.deployment for c in cfg.candidates)]
+    return [root / n for n in named if n]
+
+
+def check_outputs(cfg: CampaignConfig, root: Path, out_dir: Path,
+                  config_path: Path | None) -> None:
+    """No file the campaign writes is one it reads (``--out .`` beside suites/NAME.json)."""
+    from assure.campaign.run import OUTPUTS
+
+    inputs = [config_path, *campaign_inputs(cfg, root)]
+    written = [out_dir / n for n in OUTPUTS if n != "suites"]
+    written += [out_dir / "suites" / f"{e.name}.json" for e in cfg.suites]
+    for path in written:
+        check_not_inputs(path, "--out", inputs)
 
 
 def _check_navigator(name: str, root: Path) -> None:

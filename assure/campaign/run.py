@@ -72,7 +72,7 @@ def run_campaign(
     declared = declared_candidates(cfg, candidates)
     cfg = with_candidates(cfg, root, declared)
     out_dir = Path(out) if out is not None else root / cfg.output
-    preflight(cfg, root, out_dir, backend, workers)
+    preflight(cfg, root, out_dir, backend, workers, config_path)
     # A run refused after this point (a bad suite file, say) removes what it created.
     with _guard(out_dir):
         store = ResultStore(out_dir / "campaign.sqlite", signing.store_secret())

@@ -17,7 +17,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run-campaign", help="evaluate, check every requirement, write the report")
     p.add_argument("--config", default=DEFAULT_CONFIG, help=f"campaign YAML ({DEFAULT_CONFIG})")
     p.add_argument("--quick", action="store_true", help="a smoke run of every phase (< 1 min)")
-    p.add_argument("--out", default=None, help="output folder (default: the config's output)")
+    p.add_argument("--out", default=None, metavar="DIR",
+                   help="output folder (default: the config's output); writes report.html, "
+                   "evidence.json, junit.xml, summary.md, argument.gsn.yaml, results.json, "
+                   "campaign.sqlite (+ .lock) and suites/NAME.json there, never over an input")
     p.add_argument("--backend", choices=("local", "ray"), default=None, help="where units run")
     p.add_argument("--workers", type=int, default=None, help="parallel workers")
     p.add_argument("--candidate", action="append", default=None, metavar="DIR[@SHIELD]",

@@ -28,14 +28,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     inner = p.add_subparsers(dest="scenarios_command", required=True, metavar="ACTION")
     gen = inner.add_parser("generate", help="write the layouts a suite YAML defines")
     gen.add_argument("--suite", required=True, help="suite YAML, e.g. scenarios/edge-cases.yaml")
-    gen.add_argument("--out", required=True, help="layout suite to write (.json or .jsonl)")
+    gen.add_argument("--out", required=True, help="layout suite to write (.json or .jsonl; "
+                     "never the suite YAML)")
     gen.set_defaults(run=run_generate)
     cov = inner.add_parser("coverage", help="situation coverage of a layout suite")
     cov.add_argument("file", help="a layout suite (JSON or JSON Lines)")
     cov.add_argument("--suite", default=None, help="suite YAML declaring the bins (default bins)")
     cov.add_argument("--json", action="store_true", help="print one JSON object")
     cov.add_argument("--fill-gaps", default=None, metavar="OUT",
-                     help="also write the suite plus layouts aimed at uncovered bins to OUT")
+                     help="also write the suite plus layouts aimed at uncovered bins to OUT "
+                     "(a new file: never the suite measured)")
     cov.add_argument("--seed", type=int, default=0, help="seed of --fill-gaps")
     cov.set_defaults(run=run_coverage)
     _register_falsify(sub)
