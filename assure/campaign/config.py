@@ -243,6 +243,12 @@ def _check_seeds(navigators: list[NavigatorEntry]) -> None:
                              "navigator of the campaign (a policy folder, not itself a seed)")
 
 
+TYPE_FIXES = {"int_type": "write a whole number (7, not 7.0, '7' or yes)",
+              "float_type": "write a number (0.5, not '0.5' or on)",
+              "bool_type": "write true or false", "string_type": "write text (quote it)"}
+"""The fix for a value of the wrong type (the config coerces nothing)."""
+
+
 def load_campaign(path: str | Path) -> CampaignConfig:
     """Read and validate a campaign YAML; errors name the file and the key."""
     path = Path(path)
@@ -256,4 +262,6 @@ def load_campaign(path: str | Path) -> CampaignConfig:
         err = exc.errors()[0]
         key = ".".join(str(p) for p in err["loc"]) or "(top level)"
         msg = str(err["msg"]).removeprefix("Value error, ")
+        if err["type"] in TYPE_FIXES:  # YAML reads on/yes as true, '7' as text: say so
+            msg += f", not {err['input']!r}; {TYPE_FIXES[err['type']]}"
         raise InputError(f"{path}: key '{key}': {msg}") from None

@@ -5,14 +5,17 @@ from __future__ import annotations
 from typing import Annotated, Any
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
+from pydantic import Strict as StrictType
 
 from assure import limits
 
 
 class Strict(BaseModel):
-    """A config section: unknown keys refused, values frozen, no inf or nan."""
+    """A config section: unknown keys refused, values frozen, no inf or nan, and no
+    coercion: ``episodes: on`` (YAML's true), ``seed: '7'`` and ``max_steps: 60.0`` are
+    refused, not read as 1, 7 and 60 (a whole number may stand for a float)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, strict=True)
 
 
 Episodes = Annotated[int, Field(ge=1, le=limits.MAX_EPISODES)]
@@ -40,5 +43,8 @@ def configuration(pair: tuple[int, int]) -> tuple[int, int]:
     return pair
 
 
-Configurations = Annotated[list[tuple[int, int]], AfterValidator(
+WholeNumber = Annotated[int, StrictType()]
+Pair = Annotated[tuple[WholeNumber, WholeNumber], StrictType(False)]
+"""Two whole numbers, written as a YAML list (strict mode alone wants a Python tuple)."""
+Configurations = Annotated[list[Pair], AfterValidator(
     lambda pairs: unique([configuration(p) for p in pairs], "configuration"))]
