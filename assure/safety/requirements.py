@@ -10,6 +10,7 @@ percent, distinctness verdict) with a threshold. Rate limits are on the confiden
 
 from __future__ import annotations
 
+import math
 from fnmatch import fnmatch
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -145,6 +146,20 @@ class Value(Strict):
     subject: str = ""
     """What is measured, for the sentence, e.g. "edge-case coverage (%)"."""
 
+    @field_validator("value")
+    @classmethod
+    def _not_nan(cls, value: float | bool | str | None) -> float | bool | str | None:
+        return _refuse_nan(value, "value")
+
+
+def _refuse_nan(value: Any, what: str) -> Any:
+    """A NaN threshold (YAML ``.nan``) compares false with everything: the campaign's own
+    honest evidence would then read as forged."""
+    if isinstance(value, float) and math.isnan(value):
+        raise ValueError(f"{what} is NaN (.nan), which no figure compares true with; give a "
+                         "number")
+    return value
+
 
 Criterion = Annotated[Proportion | Value, Field(discriminator="kind")]
 UNION_TAGS.update({"proportion", "value"})
@@ -186,6 +201,8 @@ class RequirementSet(Strict):
     @field_validator("thresholds")
     @classmethod
     def _percent(cls, values: dict[str, Any]) -> dict[str, Any]:
+        for key, value in values.items():
+            _refuse_nan(value, f"thresholds.{key}")
         pct = values.get("coverage_percent")
         if pct is not None and (isinstance(pct, bool) or not isinstance(pct, int | float)
                                 or not 0 <= pct <= 100):
