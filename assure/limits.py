@@ -57,7 +57,7 @@ _ASCII_FLOAT = re.compile(
 def ascii_int(text: str) -> int:
     """A whole number written in ASCII digits (``int`` also takes ``'١٠'``, ``'１０'`` and
     ``'1_0'``; a Bengali 4 looks like an 8). ValueError otherwise, as ``int`` raises."""
-    if not (_ASCII_INT.fullmatch(text.strip()) and len(text) <= MAX_INT_DIGITS):
+    if not (_ASCII_INT.fullmatch(text) and len(text) <= MAX_INT_DIGITS):
         raise ValueError(f"not a whole number in ASCII digits: {text!r}")
     return int(text)
 
@@ -65,7 +65,7 @@ def ascii_int(text: str) -> int:
 def ascii_float(text: str) -> float:
     """A number written in ASCII (digits, ``.``, an exponent; ``nan`` and ``inf`` are left
     for the range checks to refuse by name). ValueError otherwise, as ``float`` raises."""
-    if not _ASCII_FLOAT.fullmatch(text.strip()):
+    if not _ASCII_FLOAT.fullmatch(text):
         raise ValueError(f"not a number in ASCII digits: {text!r}")
     return float(text)
 
