@@ -9,16 +9,29 @@ from foreign code (never exit 0 having written nothing), an OS error, a closed s
 
 from __future__ import annotations
 
-import argparse
-import errno
-import importlib
 import os
+import signal
 import sys
-import warnings
-from collections.abc import Sequence
-from typing import Any, NoReturn
 
-from assure.errors import AssureError, printable
+
+def _interrupted_at_import(signum: int, frame: object) -> None:
+    os.write(2, b"assure: interrupted\n")
+    os._exit(130)
+
+
+# Before anything heavier is imported: Ctrl-C during the imports is the one line too (main
+# installs the handler that raises KeyboardInterrupt once it can catch it).
+signal.signal(signal.SIGINT, _interrupted_at_import)
+
+import argparse  # noqa: E402
+import errno  # noqa: E402
+import importlib  # noqa: E402
+import re  # noqa: E402
+import warnings  # noqa: E402
+from collections.abc import Sequence  # noqa: E402
+from typing import Any, NoReturn  # noqa: E402
+
+from assure.errors import AssureError, printable  # noqa: E402
 
 COMMAND_MODULES = (
     "assure.commands.evaluate",
@@ -92,7 +105,7 @@ def _main(argv: Sequence[str] | None) -> int:
         sys.stdout.flush()  # a closed pipe is reported here, inside the handlers
         return code
     except AssureError as exc:
-        _say(f"assure: error: {printable(str(exc))}")
+        _say(f"assure: error: {_elided(printable(str(exc)))}")
         return exc.exit_code
     except KeyboardInterrupt:
         _say("assure: interrupted")
@@ -100,7 +113,7 @@ def _main(argv: Sequence[str] | None) -> int:
     except BrokenPipeError:
         return _broken_pipe()
     except OSError as exc:  # the OS said no where no check could foresee it
-        _say(f"assure: error: {_os_message(exc)}")
+        _say(f"assure: error: {_elided(_os_message(exc))}")
         return 2
     except SystemExit as exc:  # foreign code not run through the navigator guard
         _say(f"assure: error: the command was ended by SystemExit({exc.code!r}) before it "
@@ -150,6 +163,14 @@ def _os_message(exc: OSError) -> str:
 
 def _short(text: str, limit: int = 200) -> str:
     return text if len(text) <= limit else f"{text[:limit // 2]}...{text[-limit // 2:]}"
+
+
+_LONG_WORD = re.compile(r"\S{201,}")
+
+
+def _elided(message: str) -> str:
+    """A 5,000-character path shown by its two ends: the line stays readable."""
+    return _LONG_WORD.sub(lambda m: _short(m.group()), message)
 
 
 if __name__ == "__main__":

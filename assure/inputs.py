@@ -8,6 +8,7 @@ duplicate key or more than MAX_YAML_ALIASES aliases. Limits: docs/limits.md.
 
 from __future__ import annotations
 
+import errno
 import json
 import os
 import re
@@ -51,8 +52,9 @@ def read_bytes(path: str | os.PathLike[str], what: str = "file") -> bytes:
     except FileNotFoundError:
         raise InputError(f"{path}: no such {what}; check the path") from None
     except OSError as exc:
-        raise InputError(f"{path}: cannot read ({exc.strerror or exc}); "
-                         "check its permissions") from None
+        fix = "choose a shorter path" if exc.errno == errno.ENAMETOOLONG else \
+            "check the path and its permissions"
+        raise InputError(f"{path}: cannot read ({exc.strerror or exc}); {fix}") from None
     _check_stat(path, stat.S_IFREG, len(data), what)
     return data
 

@@ -6,6 +6,7 @@ could not be run): CI tools keep the two apart.
 
 from __future__ import annotations
 
+import re
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from pathlib import Path
@@ -24,8 +25,25 @@ def junit_xml(evidence: CampaignEvidence | EvidenceSet,
         name = case.candidate["name"] if case.candidate else "all runs"
         root.append(_suite(case, f"assure.safety-case[{name}]"))
     root.extend(extra)
+    _xml_safe(root)
     ET.indent(root)
     return ET.tostring(root, encoding="utf-8", xml_declaration=True)
+
+
+_NOT_XML = re.compile("[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
+"""Characters XML 1.0 cannot hold at all, even escaped (ElementTree writes them raw, and
+the file is then malformed): a control character in a candidate's folder name."""
+
+
+def _xml_safe(root: ET.Element) -> None:
+    """Every text and attribute with such characters written as their escapes (\\x1b)."""
+    def clean(text: str | None) -> str | None:
+        return text if text is None else _NOT_XML.sub(lambda m: repr(m.group())[1:-1], text)
+
+    for node in root.iter():
+        node.text, node.tail = clean(node.text), clean(node.tail)
+        for key, value in node.attrib.items():
+            node.set(key, clean(value) or "")
 
 
 def _suite(evidence: EvidenceSet, suite_name: str) -> ET.Element:
