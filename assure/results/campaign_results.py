@@ -8,7 +8,6 @@ since the gate re-derives verdicts from it.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -105,13 +104,10 @@ class CampaignResults:
     @classmethod
     def load(cls, path: str | Path) -> CampaignResults:
         """Read a results.json; a missing, unreadable or malformed file is an InputError."""
-        from assure.fileio import read_input_text
+        from assure.inputs import read_json
 
-        text = read_input_text(path, "results.json (from assure run-campaign)")
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise InputError(f"{path}: not valid JSON (line {exc.lineno})") from None
+        # Bounded and depth-checked: the gate and report --baseline read candidates' files.
+        data = read_json(path, "results.json (from assure run-campaign)")
         return cls.from_dict(data, str(path))
 
 
