@@ -24,6 +24,13 @@ from assure.world.gridbatch import View
 OBSERVATION_SHAPE = [6]
 ACTIONS = ["N", "E", "S", "W"]
 STANDARD_DOMAINS = ("", "ai.onnx")
+SIZED_BY_DATA = frozenset({"Range", "Tile", "Resize", "Upsample", "Pad", "OneHot",
+                           "CenterCropPad", "Col2Im"})
+"""Operators whose output size is a value the graph computes: refused (none is needed)."""
+SIZED_BY_SHAPE = frozenset({"ConstantOfShape", "Expand"})
+"""Operators whose output size is a shape tensor: allowed with a constant, bounded shape."""
+MAX_ONNX_ELEMENTS = 1 << 24
+"""Most elements one such operator may allocate (64 MiB of float32)."""
 
 
 class OnnxNavigator(Navigator):
@@ -145,20 +152,71 @@ def read_metadata(model: Any, path: Path) -> dict[str, Any]:
     return meta
 
 
+def _graphs(graph: Any) -> Any:
+    """``graph`` and every graph nested in it (the branches of ``If``, the bodies of
+    ``Loop`` and ``Scan``, at any depth): a check of the top level alone is passed by
+    hiding the node one level down."""
+    from onnx import AttributeProto
+
+    stack = [graph]
+    while stack:
+        current = stack.pop()
+        yield current
+        for node in current.node:
+            for attr in node.attribute:
+                if attr.type == AttributeProto.GRAPH:
+                    stack.append(attr.g)
+                elif attr.type == AttributeProto.GRAPHS:
+                    stack.extend(attr.graphs)
+
+
 def _check_self_contained(model: Any, path: Path) -> None:
-    """Weights inside the file, standard operators only."""
+    """Weights inside the file, standard operators only, in every graph and subgraph."""
     from onnx import TensorProto
 
-    for tensor in model.graph.initializer:
-        if tensor.data_location == TensorProto.EXTERNAL:
+    for graph in _graphs(model.graph):
+        _check_graph_contained(graph, path, TensorProto.EXTERNAL)
+
+
+def _check_graph_contained(graph: Any, path: Path, external: int) -> None:
+    tensors = [*graph.initializer, *(a.t for n in graph.node for a in n.attribute
+                                     if a.HasField("t"))]
+    for tensor in tensors:
+        if tensor.data_location == external:
             raise IntegrityError(f"{path}: weight {tensor.name!r} is stored in an external "
                                  "file; refusing to read files a model names: re-export it "
                                  "with the weights inside")
-    for node in model.graph.node:
+    for node in graph.node:
         if node.domain not in STANDARD_DOMAINS:
             raise IntegrityError(f"{path}: operator {node.op_type!r} of domain "
                                  f"{node.domain!r} is not standard ONNX; re-export with "
                                  "standard operators only")
+        if node.op_type in SIZED_BY_DATA:
+            raise IntegrityError(f"{path}: operator {node.op_type!r} sizes its output by a "
+                                 "value computed at run time (a small file could claim "
+                                 "gigabytes per call); a navigator policy needs none: "
+                                 "re-export it with assure export")
+        if node.op_type in SIZED_BY_SHAPE:
+            _check_allocation(node, graph, path)
+
+
+def _check_allocation(node: Any, graph: Any, path: Path) -> None:
+    """ConstantOfShape and Expand: the shape a constant, its element count bounded."""
+    from onnx import numpy_helper
+
+    shape_name = node.input[-1] if node.op_type == "Expand" else node.input[0]
+    constants = {t.name: t for t in graph.initializer}
+    constants.update({o: a.t for n in graph.node if n.op_type == "Constant"
+                      for o in n.output for a in n.attribute if a.name == "value"})
+    if shape_name not in constants:
+        raise IntegrityError(f"{path}: operator {node.op_type!r} takes its shape from a value "
+                             "computed at run time; give it a constant shape (re-export it)")
+    dims = numpy_helper.to_array(constants[shape_name]).astype(np.float64).ravel()
+    count = float(np.prod(np.abs(dims))) if dims.size else 1.0
+    if count > MAX_ONNX_ELEMENTS:
+        raise IntegrityError(f"{path}: operator {node.op_type!r} allocates {count:.3g} elements "
+                             f"per call, beyond the limit of {MAX_ONNX_ELEMENTS:,} "
+                             "(docs/limits.md); re-export it")
 
 
 def _check_graph(model: Any, metadata: dict[str, Any], path: Path) -> None:

@@ -126,7 +126,7 @@ def load_policy(folder: str | Path) -> tuple[th.nn.Module, dict[str, Any]]:
     except (KeyError, TypeError, ValueError) as exc:
         raise IntegrityError(f"{folder / MANIFEST}: network: bad description ({exc})") from None
     tensors = read_weights(folder / WEIGHTS)
-    trust.check_finite(tensors, folder / WEIGHTS)
+    trust.check_finite(tensors, folder / WEIGHTS, policy)
     try:
         policy.load_state_dict(tensors, strict=True)
     except RuntimeError as exc:

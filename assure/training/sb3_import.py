@@ -19,6 +19,7 @@ import io
 import pickle
 import pickletools
 import zipfile
+import zlib
 from pathlib import Path
 from typing import Any
 
@@ -26,7 +27,7 @@ import torch as th
 
 from assure.errors import InputError, IntegrityError
 from assure.fileio import sha256_file
-from assure.inputs import parse_json
+from assure.inputs import parse_json, read_bytes
 from assure.limits import MAX_INPUT_BYTES
 from assure.training import trust
 from assure.training.artifact import save_weights, write_manifest
@@ -43,7 +44,7 @@ def import_sb3(zip_path: str | Path, out: str | Path) -> dict[str, Any]:
     _check_spaces(data, zip_path)
     algorithm, network = _network(weights, data, zip_path)
     policy = build_policy(algorithm, network)
-    trust.check_finite(weights, zip_path)
+    trust.check_finite(weights, zip_path, policy)
     try:
         policy.load_state_dict(weights, strict=True)
     except RuntimeError as exc:
@@ -66,9 +67,10 @@ def import_sb3(zip_path: str | Path, out: str | Path) -> dict[str, Any]:
 
 def _read_zip(path: Path) -> tuple[dict[str, Any], dict[str, th.Tensor]]:
     """The ``data`` JSON and the ``policy.pth`` tensors; refuse a file that is not an SB3 zip."""
+    blob = read_bytes(path, "SB3 model zip")  # bounded; a FIFO or device refused
     try:
-        archive = zipfile.ZipFile(path)
-    except (zipfile.BadZipFile, OSError) as exc:
+        archive = zipfile.ZipFile(io.BytesIO(blob))
+    except (zipfile.BadZipFile, OSError, ValueError, EOFError) as exc:
         raise InputError(f"{path}: not an SB3 model (not a zip: {exc}); {FIX}") from None
     with archive:
         names = set(archive.namelist())
@@ -90,10 +92,30 @@ def _member(archive: zipfile.ZipFile, name: str, path: Path) -> bytes:
     if info.file_size > MAX_INPUT_BYTES:  # a zip bomb's entry claims gigabytes
         raise InputError(f"{path}: {name} is {info.file_size} bytes unpacked (limit "
                          f"{MAX_INPUT_BYTES}); refusing it")
-    return archive.read(name)
+    try:  # zipfile reads no more than the declared size, and checks the CRC at the end
+        return archive.read(name)
+    except (zipfile.BadZipFile, zlib.error, EOFError, OSError, NotImplementedError,
+            RuntimeError, ValueError) as exc:
+        raise InputError(f"{path}: member {name} is damaged ({type(exc).__name__}: "
+                         f"{str(exc)[:120]}); {FIX}") from None
+
+
+def _check_inner_archive(blob: bytes, path: Path) -> None:
+    """policy.pth is itself a zip (torch's format): every member it holds is bounded too,
+    together, before torch inflates any (a 1 MB file could hold a 1 GB tensor)."""
+    try:
+        inner = zipfile.ZipFile(io.BytesIO(blob))
+    except zipfile.BadZipFile:
+        return  # torch's legacy format: th.load refuses what it cannot read
+    with inner:
+        total = sum(max(info.file_size, 0) for info in inner.infolist())
+    if total > MAX_INPUT_BYTES:
+        raise InputError(f"{path}: policy.pth holds {total:,} bytes unpacked (limit "
+                         f"{MAX_INPUT_BYTES:,}, docs/limits.md); refusing it")
 
 
 def _weights(blob: bytes, path: Path) -> dict[str, th.Tensor]:
+    _check_inner_archive(blob, path)
     try:
         state = th.load(io.BytesIO(blob), map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as exc:

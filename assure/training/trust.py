@@ -72,12 +72,31 @@ def check_network(algorithm: str, network: Any, path: Path) -> None:
                              f"{network.get('lstm_hidden_size')!r}: must be 1 to {MAX_WIDTH}")
 
 
-def check_finite(tensors: dict[str, th.Tensor], path: Path) -> None:
-    """Every weight a finite number (NaN or inf weights give NaN moves, silently)."""
+STORED_DTYPES = (th.float32, th.float64)
+"""The dtypes a weight may be stored in (load_state_dict casts others silently: int8 and
+bool weights are no trained network, float16 ones not what was verified)."""
+
+
+def check_finite(tensors: dict[str, th.Tensor], path: Path,
+                 policy: th.nn.Module | None = None) -> None:
+    """Every weight stored as float32 or float64 and finite once cast to the dtype that runs
+    (``policy``'s: float64 weights of 1e39 are finite, and inf as float32). NaN or inf
+    weights give NaN moves, silently."""
+    running = {} if policy is None else {k: v.dtype for k, v in policy.state_dict().items()}
     for name, tensor in sorted(tensors.items()):
-        if tensor.is_floating_point() and not bool(th.isfinite(tensor).all()):
-            raise IntegrityError(f"{path}: tensor {name!r} holds NaN or infinite values; "
-                                 "refusing the policy, re-train or restore it")
+        target = running.get(name, tensor.dtype)
+        if not target.is_floating_point:  # a counter buffer: stored as it runs
+            if tensor.dtype != target:
+                raise IntegrityError(f"{path}: tensor {name!r} is stored as {tensor.dtype}, "
+                                     f"not {target}; refusing the policy, re-export it")
+            continue
+        if tensor.dtype not in STORED_DTYPES:
+            raise IntegrityError(f"{path}: tensor {name!r} is stored as {tensor.dtype}, not "
+                                 "float32 or float64; refusing the policy, re-export it")
+        cast = tensor.to(target)
+        if not bool(th.isfinite(cast).all()):
+            raise IntegrityError(f"{path}: tensor {name!r} holds NaN or infinite values (as "
+                                 f"{cast.dtype}); refusing the policy, re-train or restore it")
 
 
 def signing_key(key_file: str | None = None) -> bytes | None:
