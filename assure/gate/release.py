@@ -50,8 +50,8 @@ def release(
     folder = EvidenceFolder.read(evidence_dir)
     try:
         cand = folder.candidate(candidate, "release")
-    except InputError as exc:
-        raise CheckFailed(f"release of {candidate} refused: {exc}") from None
+    except InputError as exc:  # bad input (exit 2), as in the gate: nothing was judged
+        raise InputError(f"release of {candidate} refused: {exc}") from None
     policy = Path(root) / cand.policy
     if not (policy / "manifest.json").is_file():
         raise InputError(f"{policy}: no manifest.json; give a policy folder made by assure train")

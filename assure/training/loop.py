@@ -109,6 +109,16 @@ def set_lesson(env: GridVecEnv, lesson: Lesson, seed: int, index: int) -> np.nda
 
 
 def build_model(options: TrainOptions, env: GridVecEnv) -> BaseAlgorithm:
+    """The SB3 model of ``options``, logging nowhere (the training log is assure's own)."""
+    from stable_baselines3.common.logger import Logger
+
+    model = _new_model(options, env)
+    # Without a logger of its own, SB3 makes an empty SB3-<date> folder in $TMPDIR per run.
+    model.set_logger(Logger(folder=None, output_formats=[]))
+    return model
+
+
+def _new_model(options: TrainOptions, env: GridVecEnv) -> BaseAlgorithm:
     hp = options.curriculum.hyperparameters
     common = dict(
         learning_rate=hp.learning_rate,

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from assure.campaign.run import run_campaign
-from assure.errors import CheckFailed, InputError
+from assure.errors import InputError
 from assure.gate import run_gate
 from assure.gate.release import release
 
@@ -96,12 +96,12 @@ def test_kind_7_a_candidate_missing_a_required_run_is_refused(tmp_path, mlp_poli
 def test_kind_8_a_policy_that_is_not_a_candidate_is_not_released(evidence):
     other = evidence.parent / "policies" / "other"
     shutil.copytree(evidence.parent / "policies" / "tiny", other)
-    with pytest.raises(CheckFailed, match="not a candidate"):
-        release("policies/other", evidence, evidence.parent / "releases", root=evidence.parent,
-                first_release=True)
-    with pytest.raises(CheckFailed, match="not a candidate"):
-        release("policies/tiny@mask", evidence, evidence.parent / "releases",
-                root=evidence.parent, first_release=True)
+    # Bad input (exit 2), as `assure gate --candidate` an unknown one: nothing was judged.
+    for name in ("policies/other", "policies/tiny@mask", "policies/tiny@off"):
+        with pytest.raises(InputError, match="not a candidate"):
+            release(name, evidence, evidence.parent / "releases", root=evidence.parent,
+                    first_release=True)
+    assert not (evidence.parent / "releases").exists()
 
 
 def test_kind_9_a_clearly_worse_candidate_fails_against_the_released_baseline(
