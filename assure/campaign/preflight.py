@@ -31,6 +31,9 @@ def preflight(cfg: CampaignConfig, root: Path, out_dir: Path, backend: str | Non
         _check_navigator(name, root)
     _check_suites(cfg, root)
     _check_safety_files(cfg, root)
+    from assure.campaign.training_logs import check_training_records
+
+    check_training_records([root / e.name for e in cfg.navigators if e.name not in BASELINES])
 
 
 def campaign_inputs(cfg: CampaignConfig, root: Path) -> list[Path]:

@@ -80,7 +80,7 @@ def run_campaign(
             if not store.check_config(_fingerprint(cfg, quick), _origin(cfg)):
                 raise InputError(
                     f"--out {out_dir}: holds results of another campaign (or of a --quick "
-                    "run); choose another --out or delete the folder"
+                    "run), which stay valid and resumable: choose another --out"
                 )
             ctx = CampaignContext(cfg, config_path, root, out_dir, store, quick,
                                   tuple(declared))

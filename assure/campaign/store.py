@@ -25,6 +25,7 @@ import numpy as np
 
 from assure.campaign.lock import StoreLock
 from assure.errors import InputError, IntegrityError
+from assure.inputs import parse_json
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS units (
@@ -96,7 +97,7 @@ class ResultStore:
     def get_meta(self, key: str) -> object | None:
         """A stored phase result (JSON), or None."""
         row = self._db.execute("SELECT value FROM meta WHERE key=?", (key,)).fetchone()
-        return None if row is None else json.loads(row[0])
+        return None if row is None else parse_json(row[0], f"{self.path}: meta {key}")
 
     def put_meta(self, key: str, value: object) -> None:
         with self._db:
@@ -132,8 +133,14 @@ class ResultStore:
             # Edited after done_keys() checked it (while this campaign holds the lock).
             raise IntegrityError(f"{self.path}: unit {key[:12]} was edited during the run; "
                                  "run the campaign again")
+        # Read back as untrusted input: the store is a file anyone with --out can edit.
+        columns = parse_json(row[1], f"{self.path}: unit {key[:12]}")
+        if not isinstance(columns, dict) or not all(isinstance(v, list)
+                                                    for v in columns.values()):
+            raise InputError(f"{self.path}: unit {key[:12]} is not columns of episodes; the "
+                             "store was edited: run the campaign with a new --out")
         return {k: np.asarray(v, dtype=object if k in _TEXT else None)
-                for k, v in json.loads(row[1]).items()}
+                for k, v in columns.items()}
 
 
 _TEXT = {"layout", "outcome"}
@@ -153,8 +160,7 @@ def _open(path: Path) -> sqlite3.Connection:
         db.execute("SELECT key, value FROM meta LIMIT 1").fetchall()
     except sqlite3.DatabaseError as exc:
         db.close()
-        raise InputError(f"{path}: not a campaign store ({exc}); delete it or choose "
-                         "another --out") from None
+        raise _open_error(path, exc) from None
     return db
 
 
@@ -164,3 +170,18 @@ def _add_digest_column(db: sqlite3.Connection) -> None:
     if "digest" not in names:
         with db:
             db.execute("ALTER TABLE units ADD COLUMN digest TEXT NOT NULL DEFAULT ''")
+
+
+_NOT_A_STORE = (11, 26)
+"""SQLITE_CORRUPT, SQLITE_NOTADB: the file is not (or no longer) a database."""
+
+
+def _open_error(path: Path, exc: sqlite3.DatabaseError) -> InputError:
+    """A refusal that never advises deleting what may be a valid, resumable store."""
+    code = getattr(exc, "sqlite_errorcode", None)
+    if code in _NOT_A_STORE or "not a database" in str(exc):
+        return InputError(f"{path}: not a campaign store ({exc}); choose another --out, or "
+                          "move the file away if it is not yours to keep")
+    return InputError(f"{path}: cannot open the campaign store ({exc}); it may be valid and "
+                      "resumable: fix the cause (disk space, permissions, the disk) and run "
+                      "again")

@@ -3,14 +3,18 @@
 from __future__ import annotations
 
 import csv
-import json
+import io
 from pathlib import Path
 from typing import Any
 
 from assure.campaign.context import CampaignContext
+from assure.errors import InputError
+from assure.inputs import read_json, read_text
 
 LOG_JSON, LOG_CSV = "training_log.json", "training_log.csv"
 """The log files a policy folder holds (assure.training writes both)."""
+MAX_LOG_ROWS = 1_000_000
+"""Most training windows a log may hold (a paper-length run writes a few thousand)."""
 
 
 def training_logs(ctx: CampaignContext) -> list[dict[str, Any]]:
@@ -34,11 +38,23 @@ def training_logs(ctx: CampaignContext) -> list[dict[str, Any]]:
     return list(out.values())
 
 
+def check_training_records(folders: list[Path]) -> None:
+    """Read each policy folder's manifest and log now (the preflight): a bad one is refused
+    before the evaluation, not after it, in the report phase."""
+    for folder in folders:
+        if _manifest(folder) is not None:
+            _read_log(folder)
+
+
 def _manifest(folder: Path) -> dict[str, Any] | None:
     manifest = folder / "manifest.json"
     if not manifest.is_file():
         return None
-    return json.loads(manifest.read_text(encoding="utf-8"))
+    data = read_json(manifest, "policy manifest")
+    if not isinstance(data, dict):
+        raise InputError(f"{manifest}: a JSON {type(data).__name__}, not a manifest object; "
+                         "restore the policy folder")
+    return data
 
 
 def _run_seed(manifest: dict[str, Any]) -> int | None:
@@ -47,13 +63,33 @@ def _run_seed(manifest: dict[str, Any]) -> int | None:
 
 
 def _read_log(folder: Path) -> list[dict[str, Any]]:
-    if (folder / LOG_JSON).is_file():
-        data = json.loads((folder / LOG_JSON).read_text(encoding="utf-8"))
-        return data.get("windows", data) if isinstance(data, dict) else data
-    if (folder / LOG_CSV).is_file():
-        with open(folder / LOG_CSV, encoding="utf-8") as handle:
-            return [_numbers(row) for row in csv.DictReader(handle)]
-    return []
+    """The training log, read back as untrusted input (a policy folder is the candidate's
+    author's): bounded, and rows of scalars, before anything is computed from it."""
+    path = folder / LOG_JSON
+    if path.is_file():
+        data = read_json(path, "training log")
+        rows = data.get("windows", data) if isinstance(data, dict) else data
+    elif (folder / LOG_CSV).is_file():
+        path = folder / LOG_CSV
+        text = read_text(path, "training log")
+        rows = [_numbers(row) for row in csv.DictReader(io.StringIO(text))]
+    else:
+        return []
+    _check_rows(rows, path)
+    return rows
+
+
+def _check_rows(rows: Any, path: Path) -> None:
+    fix = "restore the policy folder (assure train writes this file)"
+    if not isinstance(rows, list) or len(rows) > MAX_LOG_ROWS:
+        what = f"a JSON {type(rows).__name__}" if not isinstance(rows, list) else \
+            f"{len(rows):,} rows (limit {MAX_LOG_ROWS:,})"
+        raise InputError(f"{path}: {what}, not a list of training windows; {fix}")
+    for i, row in enumerate(rows):
+        if not isinstance(row, dict) or not all(
+                isinstance(k, str) and (v is None or isinstance(v, str | int | float))
+                for k, v in row.items()):
+            raise InputError(f"{path}: window {i} is not an object of numbers and text; {fix}")
 
 
 def _numbers(row: dict[str, str]) -> dict[str, Any]:

@@ -18,12 +18,18 @@ from typing import Any
 from assure.errors import InputError
 from assure.fileio import sha256_file
 from assure.inputs import read_json
+from assure.limits import MAX_GRID_SIDE
 from assure.world.sampling import CHUNK, LayoutStream, SamplerSpec
 
 SAMPLER = "assure.world.sampling.LayoutStream"
 """The one sampler a spec may name."""
 
 SPEC_NAME = "training_set.json"
+MAX_SPEC_LESSONS = 1000
+"""Most lessons a training-set spec may list (a shipped curriculum has 6 or 7)."""
+MAX_SPEC_LAYOUTS = 10_000_000
+"""Most layouts a spec may claim (each is regenerated for the comparison; the shipped
+policies' hold 0.36 to 0.76 million)."""
 """File name of the spec inside a policy folder."""
 
 
@@ -103,8 +109,16 @@ def _parse_spec(data: Any, where: str) -> TrainingSpec:
     lessons = data.get("lessons")
     if not isinstance(lessons, list) or not lessons:
         raise InputError(f"{where}: field 'lessons' must be a non-empty list of lessons")
-    return TrainingSpec(tuple(_lesson(d, f"{where}: lessons[{i}]") for i, d in enumerate(lessons)),
-                        where)
+    if len(lessons) > MAX_SPEC_LESSONS:
+        raise InputError(f"{where}: field 'lessons' holds {len(lessons):,} lessons, beyond the "
+                         f"limit of {MAX_SPEC_LESSONS:,} (docs/limits.md)")
+    spec = TrainingSpec(tuple(_lesson(d, f"{where}: lessons[{i}]")
+                              for i, d in enumerate(lessons)), where)
+    if spec.n_layouts > MAX_SPEC_LAYOUTS:
+        # Each is regenerated to be compared: 10^12 would run for ever.
+        raise InputError(f"{where}: the lessons hold {spec.n_layouts:,} layouts, beyond the "
+                         f"limit of {MAX_SPEC_LAYOUTS:,} (docs/limits.md)")
+    return spec
 
 
 def _int_field(data: dict[str, Any], key: str, where: str, lo: int) -> int:
@@ -120,7 +134,8 @@ def _lesson(data: Any, where: str) -> Lesson:
                          "n_layouts")
     size = data.get("size")
     if not (isinstance(size, list) and len(size) == 2
-            and all(isinstance(v, int) and not isinstance(v, bool) and v >= 1 for v in size)):
+            and all(isinstance(v, int) and not isinstance(v, bool)
+                    and 2 <= v <= MAX_GRID_SIDE for v in size)):
         raise InputError(f"{where}: field 'size' must be [width, height], got {size!r}")
     lesson = Lesson(
         _int_field(data, "lesson", where, 0),
