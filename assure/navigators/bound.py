@@ -111,6 +111,22 @@ def _is_users() -> bool:
     return _user_interrupt is None or _user_interrupt
 
 
+BOUND_ENV = "ASSURE_NAVIGATOR_CALL_S"
+"""Sets a shorter (or longer) bound, in seconds, than MAX_NAVIGATOR_CALL_S."""
+
+
+def call_bound() -> float:
+    """The bound of one call: $ASSURE_NAVIGATOR_CALL_S, else MAX_NAVIGATOR_CALL_S."""
+    text = os.environ.get(BOUND_ENV)
+    if text is None:
+        return limits.MAX_NAVIGATOR_CALL_S
+    try:
+        value = limits.ascii_float(text)
+    except ValueError:
+        raise InputError(f"${BOUND_ENV} {text!r}: not a number of seconds") from None
+    return limits.check_positive(value, f"${BOUND_ENV}", limits.MAX_BUDGET_S)
+
+
 def call_bounded(what: str, fn: Callable[..., T], *args: Any,
                  cancel: Callable[[], Any] | None = None) -> T:
     """``fn(*args)`` within MAX_NAVIGATOR_CALL_S; ``what`` names the call in errors.
@@ -120,7 +136,7 @@ def call_bounded(what: str, fn: Callable[..., T], *args: Any,
     ForeignFailure."""
     dog = _armed()
     outer = (dog.deadline, dog.cancel)
-    bound = limits.MAX_NAVIGATOR_CALL_S
+    bound = call_bound()
     dog.deadline, dog.cancel, dog.fired = time.monotonic() + bound, cancel, False
     try:
         return fn(*args)

@@ -80,3 +80,41 @@ class Interrupter(AfterProbe):
 class ExitAtBuild(Uniform):
     def __init__(self) -> None:
         sys.exit(0)
+
+
+class Scripted(Uniform):
+    """Misbehaves as $ASSURE_FUZZ_NAVIGATOR says (JSON: kind, row, value) on every batch but
+    the probe's, for the fuzz suite: one class, many hostile navigators."""
+
+    def __init__(self) -> None:
+        import json
+        import os
+
+        self.script = json.loads(os.environ.get("ASSURE_FUZZ_NAVIGATOR", '{"kind": "none"}'))
+
+    def distribution(self, view: View, state: Any) -> tuple[np.ndarray, Any]:
+        probs, state = super().distribution(view, state)
+        n, kind = len(view.obs), self.script["kind"]
+        if n == PROBE_BATCH or kind == "none":
+            return probs, state
+        row, value = self.script.get("row", 0) % n, self.script.get("value", 0.0)
+        if kind == "mutate":  # what the sensors said, overwritten where the shield reads it
+            view.obs[:, self.script.get("columns", [0, 1, 2, 3])] = value
+            return probs, state
+        if kind == "row":  # one row holding a bad number (nan, inf, negative, > 1)
+            probs[row] = value
+        elif kind == "scale":
+            probs[row] *= value
+        elif kind == "columns":
+            probs = np.full((n, int(value)), 1.0 / max(int(value), 1))
+        elif kind == "rows":
+            probs = probs[: max(n - 1 - row, 0)]
+        elif kind == "type":
+            return probs.tolist(), state
+        elif kind == "sleep":
+            time.sleep(float(value))
+        elif kind == "exit":
+            sys.exit(value)
+        elif kind == "interrupt":
+            raise KeyboardInterrupt
+        return probs, state
