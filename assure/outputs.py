@@ -63,9 +63,9 @@ def _status(path: Path, what: str) -> os.stat_result | None:
     """``path``'s status (None: absent); a name the OS refuses is one line."""
     try:
         return os.stat(path)
-    except FileNotFoundError:
+    except (FileNotFoundError, NotADirectoryError):  # the parent check names the file
         return None
-    except OSError as exc:  # ENAMETOOLONG, ELOOP, ENOTDIR, EACCES: Path.exists raises them
+    except OSError as exc:  # ENAMETOOLONG, ELOOP, EACCES: Path.exists raises them
         reason = "file name too long" if exc.errno == errno.ENAMETOOLONG else exc.strerror
         raise InputError(f"{what} {path}: {reason}; choose another path") from None
 

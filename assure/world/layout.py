@@ -68,7 +68,7 @@ class Layout:
         if not isinstance(data, dict):
             raise LayoutError(f"{where}: expected a JSON object with size, obstacles, start, goal")
         _check_keys(data, where)
-        size = _pair(data["size"], where, "size", lo=2)  # the documented 2..256
+        size = _pair(data["size"], where, "size", lo=1)
         if max(size) > MAX_GRID_SIDE:
             raise LayoutError(f"{where}: field 'size' {list(size)}: sides are at most "
                               f"{MAX_GRID_SIDE} (docs/limits.md)")
