@@ -47,7 +47,7 @@ def _not_compared(r: RunChange) -> str:
         return "new: the release has no such run"
     if r.per_layout:
         return "layout by layout (any regression is listed below)"
-    return "not compared (no rule in the config)"
+    return "not compared (refused, listed below, or no rule in the config)"
 
 
 def _pct(rates: Rates | None, which: str) -> str:

@@ -60,10 +60,12 @@ def test_the_diff_is_the_gates_own_comparison(reviewed, released, tmp_path):
     (cand,) = diff.candidates
     assert cand.gate == "fail" and not gate.passed
     shown = {r.key: r.comparison for r in cand.runs if r.comparison is not None}
-    assert shown == {c.key: c for c in gate.baseline.comparisons} and shown
-    assert cand.regressions == [r.sentence() for r in gate.baseline.regressions] + \
-        gate.baseline.missing_layout_runs
-    assert any(c.status.value == "inferior" for c in shown.values())
+    assert shown == {c.key: c for c in gate.baseline.comparisons}
+    assert cand.regressions == gate.baseline.unmatched + [
+        r.sentence() for r in gate.baseline.regressions] + gate.baseline.missing_layout_runs
+    # The reviewed candidate flew at a 6-step limit: the gate refuses to compare it with the
+    # 120-step release at all (issue 25), and the diff shows that refusal, not a bound.
+    assert not shown and any("max_steps 6 vs 120" in r for r in cand.regressions)
     assert ("REQ-G2", "holds", "fails") in cand.requirements
     assert any(name == "campaign.yaml" for name, _, _ in diff.inputs_changed)
 
@@ -72,8 +74,8 @@ def test_the_report_opens_with_the_diff(reviewed):
     html = (reviewed.out / "report.html").read_text()
     assert 0 < html.index('<section id="diff">') < html.index('<section id="verdict">')
     diff = html[html.index('<section id="diff">'):html.index('<section id="verdict">')]
-    assert "inferior" in diff and "REQ-G2" in diff and "paper-12-10 / mask+rta / none" in diff
-    assert "lower bound" in diff and "Inputs that changed" in diff
+    assert "other conditions" in diff and "REQ-G2" in diff
+    assert "paper-12-10 / mask+rta / none" in diff and "Inputs that changed" in diff
 
 
 def test_without_a_baseline_there_is_no_diff(released):
@@ -86,7 +88,7 @@ def test_summary_md_is_short_link_free_and_names_the_regressions(reviewed):
     assert "| `policies/tiny@mask+rta` | **fails** | 1 | 1 | 0 |" in text
     assert re.search(r"^- \*\*REQ-G2\*\* fails for `policies/tiny@mask\+rta`: .+$", text, re.M)
     assert re.search(r"^\| `policies/tiny@mask\+rta` \| paper-12-10 / mask\+rta / none \|.*"
-                     r"inferior \|$", text, re.M)
+                     r"not compared \(refused, listed below", text, re.M)
     assert len(text.splitlines()) < 40
 
 
