@@ -102,7 +102,9 @@ def run_report(args: argparse.Namespace) -> int:
 
     folder = Path(args.evidence)
     results_path, evidence_path = folder / "results.json", folder / "evidence.json"
-    inputs = [results_path, evidence_path, args.ffa, args.requirements, args.baseline]
+    baseline = [Path(args.baseline) / n for n in ("results.json", "evidence.json")] \
+        if args.baseline else []
+    inputs = [results_path, evidence_path, args.ffa, args.requirements, *baseline]
     check_file_target(args.out, "--out", inputs=inputs)
     beside = Path(args.out).parent
     if evidence_path.is_file():  # only then are they written

@@ -174,5 +174,5 @@ def test_report_command_takes_a_baseline_and_writes_beside_its_output(
     assert '<section id="diff">' in out.read_text()
     assert (out.parent / "summary.md").is_file() and (out.parent / "argument.gsn.yaml").is_file()
     bad = run_cli("report", "--evidence", str(reviewed.out), "--baseline", str(tmp_path),
-                  "--out", str(out))
+                  "--out", str(out), "--force")  # summary.md is there now: --force
     assert bad.code == 2 and "--baseline" in bad.err
