@@ -185,18 +185,3 @@ def _add_digest_column(db: sqlite3.Connection) -> None:
     if "digest" not in names:
         with db:
             db.execute("ALTER TABLE units ADD COLUMN digest TEXT NOT NULL DEFAULT ''")
-
-
-_NOT_A_STORE = (11, 26)
-"""SQLITE_CORRUPT, SQLITE_NOTADB: the file is not (or no longer) a database."""
-
-
-def _open_error(path: Path, exc: sqlite3.DatabaseError) -> InputError:
-    """A refusal that never advises deleting what may be a valid, resumable store."""
-    code = getattr(exc, "sqlite_errorcode", None)
-    if code in _NOT_A_STORE or "not a database" in str(exc):
-        return InputError(f"{path}: not a campaign store ({exc}); choose another --out, or "
-                          "move the file away if it is not yours to keep")
-    return InputError(f"{path}: cannot open the campaign store ({exc}); it may be valid and "
-                      "resumable: fix the cause (disk space, permissions, the disk) and run "
-                      "again")
