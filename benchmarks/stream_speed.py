@@ -18,6 +18,7 @@ from unittest import mock
 import numpy as np
 import torch
 
+import assure.training  # noqa: F401  (registers the policy-folder loader)
 from assure.evaluation.build import build_disturbance, build_navigator
 from assure.evaluation.runner import run_batch
 from assure.world.sampling import sample_layouts
