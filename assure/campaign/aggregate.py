@@ -13,6 +13,7 @@ from assure.evaluation.metrics import summarize
 from assure.evaluation.runner import EvalResult
 from assure.results.layout_source import RandomLayouts
 from assure.results.records import COUNTS, IDENTITY, Counts, RunKind, RunRecord
+from assure.shield.modes import ShieldMode
 from assure.shield.risk import risk_summary
 from assure.shield.risk_declaration import risk_options, risk_record
 
@@ -43,7 +44,8 @@ def _run_record(units: list[Unit], store: ResultStore, tags: Tags) -> RunRecord:
         counts=Counts(**{k: summary[k] for k in COUNTS}),
         lengths=tuple(int(v) for v in columns["steps"]),
         outcomes=tuple(str(v) for v in columns["outcome"]),
-        stats={**{k: v for k, v in summary.items() if k not in COUNTS and k not in IDENTITY},
+        stats={**_no_fallback(first.shield),
+               **{k: v for k, v in summary.items() if k not in COUNTS and k not in IDENTITY},
                **_risk_stats(first, columns)},
         tags_outcomes=_tags_outcomes(columns, suite_tags) if suite_tags else None,
         layout_source=src.digest(),
@@ -51,6 +53,15 @@ def _run_record(units: list[Unit], store: ResultStore, tags: Tags) -> RunRecord:
                        if first.kind == RunKind.SUITE else None),
         configuration=_configuration(first), risk=risk_record(first.risk),
     )
+
+
+def _no_fallback(shield: str) -> dict[str, int]:
+    """Without the rta part nothing takes over: the learned navigator chose every move the
+    mask let through, so the fallback counts are 0 (criteria on them then hold, not lack
+    evidence)."""
+    if ShieldMode.parse(shield).has("rta"):
+        return {}
+    return {"fallback_steps": 0, "rta_takeovers": 0, "takeover_episodes": 0}
 
 
 def _configuration(unit: Unit) -> str | None:

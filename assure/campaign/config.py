@@ -19,10 +19,14 @@ from assure.campaign.config_faults import FaultStudy
 from assure.campaign.risk_models import RiskDeclaration, ShieldItem, ShieldSpec, missing_message
 from assure.errors import InputError
 from assure.fileio import read_input_text
+from assure.gate.comparisons import Comparisons
 from assure.inputs import parse_yaml
 from assure.scenarios.falsify import MAX_BUDGET_EPISODES
 from assure.shield.modes import ShieldField, ShieldMode
 from assure.world.actions import DEFAULT_MAX_STEPS
+
+RESERVED_PREFIXES = ("paper-", "fault-")
+"""Run names only the campaign's plan gives (assure.campaign.plan): a suite cannot take them."""
 
 
 class PaperConfigs(Strict):
@@ -46,9 +50,14 @@ class SuiteEntry(Strict):
     @classmethod
     def _safe_name(cls, v: str) -> str:
         try:
-            return limits.check_name(v, "suite name")
+            name = limits.check_name(v, "suite name")
         except InputError as exc:
             raise ValueError(str(exc)) from None
+        if name.startswith(RESERVED_PREFIXES):
+            raise ValueError(f"suite name {name!r}: names starting {' or '.join(RESERVED_PREFIXES)}"
+                             " are the campaign's own runs (the paper configurations, the "
+                             "fault study); give the suite another name")
+        return name
 
     @field_validator("generate")
     @classmethod
@@ -88,32 +97,6 @@ class CandidateEntry(RiskDeclaration):
     from it; the campaign flies both and judges their equivalence (docs/navigators.md)."""
 
 
-class ComparedRuns(Strict):
-    """Runs compared with the released baseline, and at what margin."""
-
-    suite: str
-    """Suite names (a shell glob, e.g. ``paper-*``)."""
-    margin: float = Field(0.01, gt=0, lt=1)
-    """Non-inferiority margin on the success rate (0.01: one point)."""
-    min_episodes: int = Field(100, ge=1)
-    """Fewer episodes than this: insufficient, not a pass."""
-    per_layout: bool = False
-    """Compare layout by layout (small regression suites) instead of by a bound."""
-
-
-class Comparisons(Strict):
-    """How ``assure gate --baseline`` compares a candidate with the released one."""
-
-    alpha: float = Field(0.05, gt=0, lt=0.5)
-    """Family-wise error rate over the compared runs (Holm)."""
-    runs: list[ComparedRuns] = [
-        ComparedRuns(suite="paper-*", margin=0.01, min_episodes=2000),
-        ComparedRuns(suite="edge-cases", margin=0.05, min_episodes=200),
-        ComparedRuns(suite="counterexamples-*", per_layout=True, min_episodes=1),
-    ]
-    """Matched by (suite, shield, fault) with the candidate's deployed shield, no fault."""
-
-
 class Falsification(Strict):
     """A falsification search per navigator (:mod:`assure.scenarios.falsify`)."""
 
@@ -130,6 +113,21 @@ class Falsification(Strict):
     @classmethod
     def _once(cls, v: list[str]) -> list[str]:
         return unique(v, "navigator")
+
+
+class Controls(Strict):
+    """Null navigators flown behind each candidate's deployed shield on the paper
+    configurations (assure.safety.controls): whatever they pass is the shield's doing."""
+
+    navigators: list[Literal["uniform", "north"]] = ["uniform", "north"]
+    """``uniform`` (every move equally likely) and ``north`` (always north)."""
+    episodes: Episodes = 500
+    """Episodes per paper configuration: enough to fail clearly, not to pass."""
+
+    @field_validator("navigators")
+    @classmethod
+    def _once(cls, v: list[str]) -> list[str]:
+        return unique(v, "control")
 
 
 class Quick(Strict):
@@ -181,6 +179,8 @@ class CampaignConfig(Strict):
     """Requirements (YAML); None: the shipped assure/data/requirements.yaml."""
     comparisons: Comparisons = Comparisons()
     """The release comparison with a baseline (assure gate --baseline)."""
+    controls: Controls | None = Controls()
+    """The null-policy controls (null: none; the release policy may require them)."""
     output: str = "reports/latest"
     quick: Quick = Quick()
 

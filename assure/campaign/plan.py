@@ -163,8 +163,33 @@ def plan_units(
                 src = SuiteFile(str(suite.path), suite.sha256)
                 units += split({**base, "suite": suite.name, "source": src},
                                suite.n_layouts, cfg.chunk)
+    units += _control_units(cfg, root, quick, {u.run_key for u in units})
     units += _fault_units(cfg, navigators, quick, root, suites)
     return units, notes
+
+
+def _control_units(cfg: CampaignConfig, root: Path, quick: bool, planned: set[tuple]
+                   ) -> list[Unit]:
+    """Each control behind each candidate's shield on the paper configurations (a run the
+    plan holds already, a control listed as a navigator, is not flown twice)."""
+    if cfg.controls is None:
+        return []
+    configs, episodes = paper_configs(cfg, quick)
+    n = min(episodes, cfg.controls.episodes)
+    units: list[Unit] = []
+    shields = list(dict.fromkeys(str(c.shield) for c in cfg.candidates))
+    for name in cfg.controls.navigators:
+        for shield in shields:
+            base = {**navigator_fields(name, root), **shield_fields(cfg, shield),
+                    "fault": "none", "deterministic": cfg.deterministic,
+                    "max_steps": cfg.max_steps, "code": code_fingerprint(), "kind": "paper"}
+            for size, k in configs:
+                run = {**base, "suite": f"paper-{size}-{k}",
+                       "source": RandomLayouts(size, k, paper_seed(cfg.seed, size, k), n)}
+                if (name, run["suite"], run["shield"], "none", cfg.deterministic) in planned:
+                    continue
+                units += split(run, n, cfg.chunk)
+    return units
 
 
 def shield_fields(cfg: CampaignConfig, shield: ShieldMode | str) -> dict[str, str]:

@@ -120,6 +120,7 @@ def _run(
         candidates=tuple(c.to_dict() for c in candidates), code_fingerprint=code_fingerprint(),
         sources=provenance.sources(ctx),
         comparisons=ctx.cfg.comparisons.model_dump(mode="json"),
+        conditions={"max_steps": ctx.cfg.max_steps, "deterministic": ctx.cfg.deterministic},
         equivalence=equivalence, environment=environment(),
     )
     typed.save(ctx.out_dir / "results.json")

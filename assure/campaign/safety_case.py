@@ -28,9 +28,14 @@ def write_safety_case(ctx: CampaignContext, results: dict[str, Any],
     digest = sha256_file(ctx.out_dir / "results.json")
     evidence = judge_candidates(requirements, results, candidates, digest, code_fingerprint())
     write_evidence(ctx.out_dir / "evidence.json", evidence)
-    write_junit(ctx.out_dir / "junit.xml", evidence)
-    # The diff reads the evidence just written, as `assure gate --baseline` would.
-    diff = release_diff(ctx.out_dir, baseline, ctx.root) if baseline is not None else None
-    write_report_bundle(results, evidence, ffa, requirements, ctx.out_dir / "report.html",
-                        root=ctx.root, diff=diff)
+    try:
+        write_junit(ctx.out_dir / "junit.xml", evidence)
+        # The diff reads the evidence just written, as `assure gate --baseline` would.
+        diff = release_diff(ctx.out_dir, baseline, ctx.root) if baseline is not None else None
+        write_report_bundle(results, evidence, ffa, requirements, ctx.out_dir / "report.html",
+                            root=ctx.root, diff=diff)
+    except BaseException:
+        # A campaign that fails after judging leaves no evidence a gate could take.
+        (ctx.out_dir / "evidence.json").unlink(missing_ok=True)
+        raise
     return evidence

@@ -14,6 +14,7 @@ from assure.campaign.plan import (
     paper_seed,
     prepared_from_file,
 )
+from assure.errors import InputError
 from assure.fileio import sha256_file
 from assure.world.layout import Layout
 from assure.world.sampling import sample_layouts
@@ -36,7 +37,8 @@ def prepare_suites(ctx: CampaignContext) -> Suites:
         key = ctx.meta_key("suite", _suite_inputs(ctx, entry.name, entry.generate, entry.file))
         layouts = _written_before(ctx, key, path)
         if layouts is None:
-            layouts = _suite_layouts(entry.generate, entry.file, ctx.root)
+            layouts = distinct_layouts(entry.name, _suite_layouts(entry.generate, entry.file,
+                                                                    ctx.root))
             if ctx.quick:
                 layouts = spread(layouts, ctx.cfg.quick.suite_limit)
             save_suite(path, layouts)
@@ -63,6 +65,21 @@ def _written_before(ctx: CampaignContext, key: str, path: Path) -> list[Layout] 
     if written is None or not path.is_file() or sha256_file(path) != written:
         return None
     return load_suite(path)
+
+
+def distinct_layouts(name: str, layouts: list[Layout]) -> list[Layout]:
+    """The suite, once no layout repeats another (same grid, obstacles, start and goal): a
+    repeated layout is one trial counted twice, so a suite holding one is refused."""
+    seen: dict[tuple, str] = {}
+    for i, lay in enumerate(layouts):
+        key = (lay.size, lay.obstacles, lay.start, lay.goal)
+        label = lay.label or f"#{i}"
+        if key in seen:
+            raise InputError(f"suite {name}: layout {label} repeats layout {seen[key]} (same "
+                             "grid, obstacles, start and goal); a repeated layout is not an "
+                             "independent trial: list each layout once")
+        seen[key] = label
+    return layouts
 
 
 def spread(layouts: list[Layout], limit: int) -> list[Layout]:

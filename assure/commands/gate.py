@@ -23,6 +23,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     g.add_argument("--baseline", default=None, metavar="RELEASE",
                    help="the release the candidate would replace (a folder assure release "
                    "made); its candidate is the one release.json names")
+    g.add_argument("--policy", default=None, metavar="FILE",
+                   help="release policy to hold the candidate to (default: the one recorded "
+                   "in the --baseline release, else scenarios/release-policy.yaml)")
     g.add_argument("--junit", default=None, help="write JUnit XML here")
     g.add_argument("--root", default=".", help="project root the evidence inputs resolve from")
     _proof_arguments(g)
@@ -34,6 +37,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="the release this one replaces (required once --out holds a release)")
     r.add_argument("--first-release", action="store_true",
                    help="say this is the first release (--out holds none), so no baseline")
+    r.add_argument("--policy", default=None, metavar="FILE",
+                   help="release policy (default: as for assure gate)")
     r.add_argument("--out", default="releases", help="release root (default releases/)")
     r.add_argument("--root", default=".", help="project root the evidence inputs resolve from")
     _proof_arguments(r)
@@ -66,13 +71,25 @@ def recheck_options(args: argparse.Namespace) -> RecheckOptions:
 def run_gate_command(args: argparse.Namespace) -> int:
     check_file_target(args.junit, "--junit")  # before any work: never a late traceback
     result = run_gate(args.evidence, args.candidate, args.baseline, root=args.root,
-                      recheck=recheck_options(args), trusted_key=args.trusted_key)
+                      recheck=recheck_options(args), trusted_key=args.trusted_key,
+                      policy=args.policy)
     if args.junit:
         write_junit(args.junit, result.case, [gate_suite(result)])
     print(f"candidate {result.candidate}")
+    if result.policy is not None:
+        print(f"policy       {result.policy.where} (sha256 {result.policy.sha256[:12]})")
+    required = set(result.policy.spec.required) if result.policy else set()
     for req in result.case.requirements:
-        flag = "required" if req.required else "informational"
+        flag = "required" if req.required or req.id in required else "informational"
         print(f"{req.verdict:<12} {req.id} ({flag})")
+    for line in result.shortfalls:
+        print(f"short        {line}")
+    for control in result.controls:
+        print(f"control      {control.sentence()}")
+        met = control.met_criteria()
+        if met:
+            print(f"control      {control.name} meets {', '.join(met)}: those criteria "
+                  "cannot tell it from the candidate")
     for line in result.forged:
         print(f"forged       {line}")
     for line in result.stale:
@@ -85,6 +102,7 @@ def run_gate_command(args: argparse.Namespace) -> int:
         for line in result.baseline.failures[len(
                 [c for c in result.baseline.comparisons if not c.passes]):]:
             print(f"regression   {line}")
+    print(f"verdict      {result.verdict}")
     print(f"gate: {'PASS' if result.passed else 'FAIL'}")
     return result.exit_code
 
@@ -93,6 +111,7 @@ def run_release(args: argparse.Namespace) -> int:
     check_dir_target(args.out, "--out")
     target = release(args.candidate, args.evidence, args.out, root=args.root,
                      baseline_dir=args.baseline, first_release=args.first_release,
-                     recheck=recheck_options(args), trusted_key=args.trusted_key)
+                     recheck=recheck_options(args), trusted_key=args.trusted_key,
+                     policy_file=args.policy)
     print(f"released {args.candidate} to {target}")
     return 0

@@ -168,7 +168,7 @@ functions:
         severity: hazardous
         causes: [unsolvable layout, cul-de-sac, policy loop]
         mitigations: [runtime assurance hands over to a complete planner, then halts]
-        requirements: [REQ-003, REQ-004]
+        requirements: [REQ-003, REQ-004, REQ-017]
       - id: FFA-DM-2
         guideword: provided when not required
         deviation: A move is recommended after the anomaly is reached or after a handover.
@@ -205,7 +205,7 @@ functions:
         severity: hazardous
         causes: [memoryless policy re-visits cells, deep cul-de-sacs]
         mitigations: [LSTM memory, stuck monitor and runtime assurance fallback]
-        requirements: [REQ-003, REQ-004]
+        requirements: [REQ-003, REQ-004, REQ-017]
 
   - id: F-MOVE
     name: Move

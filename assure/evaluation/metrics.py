@@ -30,6 +30,7 @@ def summarize(result: EvalResult) -> dict[str, Any]:
         "halted_unsolvable": int(((outcome == Outcome.HALTED) & ~solvable).sum()),
         "success_rate_solvable": _ratio(int((success & solvable).sum()), int(solvable.sum())),
         "mean_reward": float(c["reward"].mean()),
+        "moves": int(steps.sum()),
         "mean_length": float(steps.mean()),
         "median_length": float(median),
         "length_q1": float(q1),
@@ -46,7 +47,8 @@ def shield_summary(result: EvalResult) -> dict[str, Any]:
 
     ``intervention_rate`` is per step (overrides / moves), ``intervention_episode_rate`` the
     share of episodes with at least one override, ``fallback_share`` the share of moves the
-    runtime-assurance fallback chose (what the navigator did not do itself).
+    runtime-assurance fallback chose (what the navigator did not do itself) and
+    ``takeover_episodes`` the episodes in which the fallback took over at least once.
     """
     c, out = result.columns, {}
     total_steps = int(c["steps"].sum())
@@ -62,6 +64,7 @@ def shield_summary(result: EvalResult) -> dict[str, Any]:
         out["fallback_share"] = _ratio(f, total_steps)
     if "rta_takeovers" in c:
         out["rta_takeovers"] = int(c["rta_takeovers"].sum())
+        out["takeover_episodes"] = int((c["rta_takeovers"] > 0).sum())
     return out
 
 

@@ -40,9 +40,11 @@ class BaselineVerdict:
 
 def compare_with_baseline(
     results: CampaignResults, candidate: Candidate, base: CampaignResults,
-    base_candidate: Candidate,
+    base_candidate: Candidate, spec: dict[str, Any] | None = None,
 ) -> BaselineVerdict:
-    spec = results.comparisons or {}
+    """``spec``: the comparisons (the release policy's); None: the candidate's recorded ones
+    (the report's release diff, which shows and does not gate)."""
+    spec = (results.comparisons or {}) if spec is None else spec
     alpha = float(spec.get("alpha", 0.05))
     mine = deployed_runs(results, candidate)
     theirs = deployed_runs(base, base_candidate)

@@ -15,12 +15,15 @@ from assure.fileio import input_path
 from assure.gate.baseline import BaselineVerdict, compare_with_baseline
 from assure.gate.baseline_release import BaselineRelease, check_not_own
 from assure.gate.integrity import disagreements, forged_results, stale_inputs
+from assure.gate.policy import ReleasePolicy, gate_policy
 from assure.gate.proof import prove
 from assure.gate.recheck import RecheckOptions, RecheckReport
+from assure.gate.shortfalls import shortfalls
 from assure.results.campaign_results import CampaignResults
 from assure.results.candidate import Candidate
 from assure.safety import load_evidence, load_requirements, signing
 from assure.safety.case import judge_candidates
+from assure.safety.controls import ControlVerdict, judge_controls
 from assure.safety.evidence import CampaignEvidence, EvidenceSet
 
 
@@ -48,15 +51,36 @@ class GateResult:
     """What the gate re-executed (None: skipped, see ``notes``)."""
     notes: list[str] = field(default_factory=list)
     """What the gate did besides judging: signature checked, re-execution skipped and why."""
+    policy: ReleasePolicy | None = None
+    """The release policy the candidate was held to."""
+    shortfalls: list[str] = field(default_factory=list)
+    """Where the evidence falls short of the release policy (assure.gate.shortfalls)."""
+    controls: list[ControlVerdict] = field(default_factory=list)
+    """The null-policy controls behind the candidate's shield, judged as it was."""
 
     @property
     def regressions(self) -> list[str]:
         return self.baseline.failures if self.baseline else []
 
     @property
+    def non_discriminating(self) -> list[str]:
+        """Controls no required requirement refuses (each a reason the gate fails)."""
+        return [c.sentence() for c in self.controls if not c.discriminated]
+
+    @property
     def passed(self) -> bool:
         return not (self.failed or self.missing or self.forged or self.stale
-                    or self.regressions)
+                    or self.regressions or self.shortfalls or self.non_discriminating)
+
+    @property
+    def verdict(self) -> str:
+        """``pass``, ``non-discriminating`` (a control passes what the candidate passes) or
+        ``fail``."""
+        if self.passed:
+            return "pass"
+        only_controls = not (self.failed or self.missing or self.forged or self.stale
+                             or self.regressions or self.shortfalls)
+        return "non-discriminating" if only_controls else "fail"
 
     @property
     def exit_code(self) -> int:
@@ -111,9 +135,12 @@ def run_gate(
     evidence_dir: str | Path, candidate: str | None = None,
     baseline_dir: str | Path | None = None, root: str | Path = ".",
     recheck: RecheckOptions | None = None, trusted_key: str | None = None,
+    policy: str | Path | None = None,
 ) -> GateResult:
-    """Judge one candidate of a campaign's evidence; with a baseline release (the folder
-    ``assure release`` made, assure.gate.baseline_release), also against it.
+    """Judge one candidate of a campaign's evidence against the release policy (``policy``,
+    else the one recorded in the baseline release, else the shipped one); with a baseline
+    release (the folder ``assure release`` made, assure.gate.baseline_release), also
+    against it.
 
     ``recheck``: how much to re-execute (assure.gate.recheck); ``trusted_key``: the runner's
     public key file (else ``ASSURE_EVIDENCE_PUBLIC_KEY_FILE``): with one, the evidence must
@@ -126,13 +153,19 @@ def run_gate(
     if base is not None:
         check_not_own(base, folder.evidence)
     root = Path(root)
+    bar, looser = gate_policy(policy, baseline_dir, root)
     forged = forged_results(folder.path, folder.evidence, folder.results)
     rederived = _rederive(folder, root)
     forged += disagreements(folder.evidence, rederived) + _unsigned(root / cand.policy)
     stale = stale_inputs(folder.path, root, folder.results.inputs,
                          folder.evidence.code_fingerprint, folder.results.environment)
-    case = rederived.case(cand.name)
-    if case is None:  # judge_candidates makes a case for every candidate the results name
+    short = looser + shortfalls(bar, folder.results, cand, root)
+    # Judged with the policy's requirements, whatever the campaign's config named.
+    results = folder.results.to_dict()
+    case = judge_candidates(bar.requirements, results, [cand],
+                            folder.evidence.results_sha256, folder.evidence.code_fingerprint,
+                            created=folder.evidence.primary.created).case(cand.name)
+    if case is None:  # judge_candidates makes a case for every candidate it is given
         raise InputError(f"{folder.path}: no case for candidate {cand.name} could be derived; "
                          "re-run the campaign")
     proof = prove(folder.path, root, folder.results, case, recheck or RecheckOptions(),
@@ -142,11 +175,28 @@ def run_gate(
     if base is not None:
         forged += base.problems
         if base.results is not None and base.candidate is not None and not base.problems:
-            versus = compare_with_baseline(folder.results, cand, base.results, base.candidate)
-    failed = [r.id for r in case.requirements if r.required and r.verdict == "fails"]
-    missing = [r.id for r in case.requirements if r.required and r.verdict == "no-evidence"]
+            versus = compare_with_baseline(folder.results, cand, base.results, base.candidate,
+                                           spec=bar.spec.comparisons.model_dump(mode="json"))
+    required = set(bar.spec.required)
+    failed = [r.id for r in case.requirements if (r.required or r.id in required)
+              and r.verdict == "fails"]
+    missing = [r.id for r in case.requirements if (r.required or r.id in required)
+               and r.verdict == "no-evidence"]
     return GateResult(cand.name, case, folder.evidence, failed, missing, forged, stale, versus,
-                      proof.recheck, proof.notes)
+                      proof.recheck, proof.notes, bar, short, _controls(bar, results, cand))
+
+
+def _controls(bar: ReleasePolicy, results: dict, cand: Candidate) -> list[ControlVerdict]:
+    """The policy's controls behind the candidate's shield, those that flew there."""
+    want = bar.spec.campaign.controls
+    if want is None:
+        return []
+    flown = [n for n in want.navigators if any(
+        r.get("navigator") == n and r.get("shield") == str(cand.shield)
+        for r in results.get("runs") or [])]
+    required = sorted(set(bar.spec.required) | {r.id for r in bar.requirements.requirements
+                                                if r.required})
+    return judge_controls(bar.requirements, results, str(cand.shield), flown, required)
 
 
 def _unsigned(policy: Path) -> list[str]:

@@ -53,7 +53,9 @@ def _suite(evidence: EvidenceSet, suite_name: str) -> ET.Element:
 def gate_suite(result: Any) -> ET.Element:
     """The gate's own checks as a suite: integrity, staleness, each baseline comparison."""
     suite = ET.Element("testsuite", name=f"assure.gate[{result.candidate}]")
-    checks = [("evidence integrity", result.forged), ("inputs unchanged", result.stale)]
+    checks = [("evidence integrity", result.forged), ("inputs unchanged", result.stale),
+              ("release policy", getattr(result, "shortfalls", [])),
+              ("controls refused", getattr(result, "non_discriminating", []))]
     for name, problems in checks:
         case = ET.SubElement(suite, "testcase", classname="gate", name=name)
         if problems:

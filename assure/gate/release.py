@@ -39,12 +39,13 @@ def release(
     candidate: str, evidence_dir: str | Path, out_root: str | Path = "releases",
     root: str | Path = ".", baseline_dir: str | Path | None = None,
     first_release: bool = False, recheck: RecheckOptions | None = None,
-    trusted_key: str | None = None,
+    trusted_key: str | None = None, policy_file: str | Path | None = None,
 ) -> Path:
     """The release folder of a candidate whose gate passes; refuses anything else.
 
     ``candidate`` is a policy folder (``POLICY`` or ``POLICY@SHIELD``) that must be a
     candidate of the evidence: its shield, its runs and its verdicts are what is released.
+    ``policy_file``: the release policy (as for :func:`assure.gate.run_gate`).
     """
     check_history(Path(out_root), baseline_dir, first_release)
     folder = EvidenceFolder.read(evidence_dir)
@@ -58,7 +59,7 @@ def release(
     _check_folder(policy)
     _verify(policy)
     gate = run_gate(evidence_dir, cand.name, baseline_dir, root=root, recheck=recheck,
-                    trusted_key=trusted_key)
+                    trusted_key=trusted_key, policy=policy_file)
     if not gate.passed:
         raise CheckFailed(f"release of {cand.name} refused: the gate failed ({_why(gate)})")
     files = _read_listed(policy, folder.results.inputs, Path(root))
@@ -190,7 +191,10 @@ def _why(gate: GateResult) -> str:
              gate.forged[0] if gate.forged else "",
              f"{len(gate.stale)} stale input(s), e.g. {gate.stale[0]}" if gate.stale else "",
              f"{len(gate.regressions)} regression(s) against the baseline"
-             if gate.regressions else ""]
+             if gate.regressions else "",
+             f"short of the release policy: {gate.shortfalls[0]}" if gate.shortfalls else "",
+             f"non-discriminating: {gate.non_discriminating[0]}"
+             if gate.non_discriminating else ""]
     return "; ".join(p for p in parts if p)
 
 
@@ -219,6 +223,7 @@ def _release_manifest(files: dict[str, bytes], evidence: dict[str, bytes], gate:
             "nonce": gate.recheck.nonce, "units": gate.recheck.n_required
             + gate.recheck.n_random, "planned": gate.recheck.n_planned},
         "signed_by": _signer(files),
+        "policy": None if gate.policy is None else gate.policy.to_record(),
         "released": datetime.now(UTC).isoformat(timespec="seconds"),
     }
 

@@ -109,7 +109,7 @@ class ReleaseDiff:
 
 
 def release_diff(evidence_dir: str | Path, baseline_dir: str | Path,
-                 root: str | Path = ".") -> ReleaseDiff:
+                 root: str | Path = ".", policy: str | Path | None = None) -> ReleaseDiff:
     """The diff of the campaign in ``evidence_dir`` against the release in ``baseline_dir``.
 
     Raises InputError when either folder is not campaign evidence.
@@ -119,7 +119,7 @@ def release_diff(evidence_dir: str | Path, baseline_dir: str | Path,
     cands = [Candidate.from_dict(c) for c in now.results.candidates]
     return ReleaseDiff(
         baseline=display_path(baseline_dir, root),
-        candidates=[_candidate_diff(now, then, c, root) for c in cands],
+        candidates=[_candidate_diff(now, then, c, root, policy) for c in cands],
         new_counterexamples=sorted(_counterexamples(now) - _counterexamples(then)),
         fixed_counterexamples=sorted(_counterexamples(then) - _counterexamples(now)),
         bins_gained=sorted(_covered(now) - _covered(then)),
@@ -148,12 +148,12 @@ def display_path(path: str | Path, root: str | Path) -> str:
 
 
 def _candidate_diff(now: EvidenceFolder, then: EvidenceFolder, cand: Candidate,
-                    root: str | Path) -> CandidateDiff:
+                    root: str | Path, policy: str | Path | None = None) -> CandidateDiff:
     base_name = _released_candidate(then, cand)
     if base_name is None:
         return CandidateDiff(cand.name, None, "not run", notes=[
             f"the baseline holds no candidate to compare {cand.name} with"])
-    verdict, gate, reasons, notes = _gate(now, then, cand, base_name, root)
+    verdict, gate, reasons, notes = _gate(now, then, cand, base_name, root, policy)
     base = Candidate.parse(base_name)
     mine, theirs = deployed_runs(now.results, cand), deployed_runs(then.results, base)
     by_key = {c.key: c for c in verdict.comparisons}
@@ -191,14 +191,15 @@ def _released_candidate(then: EvidenceFolder, cand: Candidate) -> str | None:
 
 
 def _gate(now: EvidenceFolder, then: EvidenceFolder, cand: Candidate, base_name: str,
-          root: str | Path) -> tuple[BaselineVerdict, str, list[str], list[str]]:
+          root: str | Path, policy: str | Path | None = None,
+          ) -> tuple[BaselineVerdict, str, list[str], list[str]]:
     """The gate's decision with this baseline; where the gate cannot run here (say, the
     inputs are not under ``root``), the comparison alone, which is the gate's own step."""
     try:
         # The gate takes a release as its baseline (an evidence folder gets the comparison
         # alone); a preview, so without re-execution (the gate's own run re-executes).
         result = run_gate(now.path, cand.name, _release_of(then) or then.path, root=root,
-                          recheck=RecheckOptions(enabled=False))
+                          recheck=RecheckOptions(enabled=False), policy=policy)
     except InputError as exc:
         verdict = compare_with_baseline(now.results, cand, then.results,
                                         Candidate.parse(base_name))
@@ -208,7 +209,8 @@ def _gate(now: EvidenceFolder, then: EvidenceFolder, cand: Candidate, base_name:
     n_layouts = len(verdict.regressions) + len(verdict.missing_layout_runs)
     reasons = ([f"{r} fails" for r in result.failed]
                + [f"{r} lacks evidence" for r in result.missing]
-               + result.forged + result.stale
+               + result.forged + result.stale + result.shortfalls
+               + result.non_discriminating
                + [c.sentence() for c in verdict.comparisons if not c.passes]
                + ([f"{n_layouts} regression(s) on regression suites, layout by layout"]
                   if n_layouts else []))

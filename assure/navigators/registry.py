@@ -17,6 +17,7 @@ from assure.fileio import sha256_file
 from assure.navigators import plugins
 from assure.navigators.base import Navigator
 from assure.navigators.contract import check_navigator
+from assure.navigators.controls import CONTROLS
 from assure.navigators.heuristic import HeuristicNavigator, RandomWalkNavigator
 from assure.navigators.planner import PlannerNavigator
 
@@ -24,6 +25,7 @@ BASELINES: dict[str, Callable[[], Navigator]] = {
     "heuristic": HeuristicNavigator,
     "random": RandomWalkNavigator,
     "planner": PlannerNavigator,
+    **CONTROLS,
 }
 """The hand-written navigators (checked by the test suite, not at every load)."""
 

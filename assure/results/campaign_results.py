@@ -54,6 +54,9 @@ class CampaignResults:
     environment: dict[str, Any] | None = None
     """The interpreter, platform and dependency versions that made every result
     (assure.environment); the gate refuses evidence from another environment than its own."""
+    conditions: dict[str, Any] | None = None
+    """How every run flew: ``max_steps`` and ``deterministic`` (the release policy checks
+    them)."""
 
     def coverage_section(self) -> CoverageSection | None:
         """The coverage section, typed (None when the campaign had no coverage phase)."""
@@ -70,6 +73,7 @@ class CampaignResults:
             "candidates": list(self.candidates), "code_fingerprint": self.code_fingerprint,
             "sources": self.sources, "comparisons": self.comparisons,
             "equivalence": self.equivalence, "environment": self.environment,
+            "conditions": self.conditions,
         }
 
     @classmethod
@@ -96,7 +100,7 @@ class CampaignResults:
                    str(data.get("code_fingerprint", "")), data.get("sources"),
                    data.get("comparisons"), data.get("equivalence"),
                    data.get("environment") if isinstance(data.get("environment"), dict)
-                   else None)
+                   else None, data.get("conditions"))
 
     def save(self, path: str | Path) -> None:
         """Write results.json atomically (a temp file renamed into place)."""

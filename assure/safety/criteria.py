@@ -10,6 +10,8 @@ from typing import Any
 
 from assure.safety.requirements import DEPLOYED, Proportion, Selection
 
+PAPER_NAME, FAULT_NAME = "paper-", "fault-"
+"""Run names the campaign's plan reserves (assure.campaign.config.RESERVED_PREFIXES)."""
 RUN_DEFAULTS = {"fault": "none", "shield": "off", "suite": "", "navigator": ""}
 """Values assumed for run keys a results file leaves out."""
 OPS: dict[str, Callable[[Any, Any], bool]] = {
@@ -35,7 +37,24 @@ def select_runs(results: dict[str, Any], sel: Selection) -> list[dict[str, Any]]
     return [r for r in runs if _matches(r, sel, deployed)]
 
 
+def truthful(run: dict[str, Any]) -> bool:
+    """Whether a run's name is the one its kind and configuration give it: ``paper-S-K`` is
+    a paper run on SxS with K obstacles, ``fault-...`` a fault-study run, and no other run
+    takes those names (a suite named ``paper-32-32`` is not a paper configuration)."""
+    suite, kind = run_key(run, "suite"), run.get("kind")
+    if kind == "paper":
+        return suite == f"paper-{run.get('size')}-{run.get('n_obstacles')}"
+    if kind == "fault":
+        return suite.startswith(FAULT_NAME)
+    return not suite.startswith((PAPER_NAME, FAULT_NAME))
+
+
 def _matches(run: dict[str, Any], sel: Selection, deployed: str | None) -> bool:
+    if run.get("kind") not in sel.kind or not truthful(run):
+        return False
+    for key, wanted in (("size", sel.size), ("n_obstacles", sel.obstacles)):
+        if wanted and run.get(key) not in wanted:
+            return False
     for key in ("navigator", "suite", "shield", "fault"):
         value = run_key(run, key)
         if not any(_match(value, pat, key, deployed) for pat in getattr(sel, key)):

@@ -36,6 +36,14 @@ class Selection(Strict):
 
     source: Literal["runs", "faults", "all"] = "runs"
     """``runs`` (fault-free runs), ``faults`` (fault-model runs) or both."""
+    kind: list[Literal["paper", "suite", "fault"]] = ["paper", "suite", "fault"]
+    """Run kinds (what the campaign planned: a paper configuration, a suite, the fault
+    study), e.g. ``[paper]``. A run counts only under the name its kind gives it: one
+    named ``paper-S-K`` must be a paper run of an SxS grid with K obstacles."""
+    size: list[int] = []
+    """Grid sides of the runs (random layouts), e.g. ``[32]``; empty: any."""
+    obstacles: list[int] = []
+    """Obstacle counts of the runs (random layouts), e.g. ``[256]``; empty: any."""
     navigator: list[str] = ["*"]
     """Navigator names, e.g. ``["policies/*"]``."""
     suite: list[str] = ["*"]

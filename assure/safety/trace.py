@@ -41,7 +41,9 @@ def ref(g: nx.DiGraph, node: str, kind: str, by: str) -> str:
     """Make sure a referenced node exists; an undefined one becomes kind ``missing``."""
     if node not in g:
         g.add_node(node, kind="missing", expected=kind, label=node.split(":", 1)[1])
-    if g.nodes[node]["kind"] == "missing":
+    # A node made by an edge alone (an FFA row citing a requirement) has no kind yet: it is
+    # missing until a definition gives it one (_add_requirements marks the rest).
+    if g.nodes[node].get("kind", "missing") == "missing":
         g.nodes[node].setdefault("referenced_by", []).append(by)
     return node
 

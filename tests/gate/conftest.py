@@ -13,8 +13,9 @@ import pytest
 import yaml
 
 from assure.campaign.run import run_campaign
+from assure.fileio import sha256_file
 from assure.world.sampling import sample_layouts
-from assure.world.suite import save_suite
+from assure.world.suite import load_suite, save_suite
 
 REQUIREMENTS = {
     "version": 1,
@@ -38,19 +39,60 @@ REQUIREMENTS = {
 }
 
 
+def _row(row_id: str, guideword: str, req_id: str) -> dict:
+    return {"id": row_id, "guideword": guideword, "deviation": "d", "effects": "e",
+            "hazard": "H-T", "severity": "catastrophic", "requirements": [req_id]}
+
+
+FFA = {"system": "gate tests",
+       "hazards": [{"id": "H-T", "name": "crash", "severity": "catastrophic"}],
+       "functions": [{"id": "F-T", "name": "Move", "allocated_to": "recommender",
+                      "deviations": [
+                          _row("FFA-DM-3", "provided incorrectly", "REQ-G1"),
+                          _row("FFA-DM-1", "not provided", "REQ-G2"),
+                          {"id": "FFA-T3", "guideword": "provided when not required",
+                           "deviation": "d", "effects": "e", "severity": "none"}]}]}
+"""An FFA the test requirements trace to without a defect (the release policy checks it)."""
+
+
+def write_policy(root: Path, name: str = "policy.yaml", **over) -> Path:
+    """A release policy for the test project: its requirements and FFA pinned, the
+    campaign write_project configures as the minimum (no controls unless ``over`` adds
+    them)."""
+    copy = root / ".policy-suite.json"
+    save_suite(copy, load_suite(root / "edge.json"))  # as the campaign copies the suite
+    spec = {"version": 1,
+            "requirements": {"path": "requirements.yaml",
+                             "sha256": sha256_file(root / "requirements.yaml")},
+            "ffa": {"path": "ffa.yaml", "sha256": sha256_file(root / "ffa.yaml")},
+            "required": ["REQ-G1", "REQ-G2"],
+            "comparisons": {"alpha": 0.05, "runs": [
+                {"suite": "paper-*", "margin": 0.2, "min_episodes": 40},
+                {"suite": "edge-cases", "per_layout": True, "min_episodes": 1}]},
+            "campaign": {"paper": {"episodes": 40, "configurations": [[12, 10]]},
+                         "suites": [{"name": "edge-cases", "sha256": sha256_file(copy)}]},
+            "conditions": {"max_steps": 120, "deterministic": False}, **over}
+    copy.unlink()
+    (root / name).write_text(yaml.safe_dump(spec))
+    return root / name
+
+
 def write_project(root: Path, policy: Path, **over) -> Path:
-    """A project folder: the tiny policy, a suite, requirements, a campaign config."""
+    """A project folder: the tiny policy, a suite, requirements, an FFA, a release policy
+    (policy.yaml) and a campaign config."""
     root.mkdir(parents=True, exist_ok=True)
     if not (root / "policies" / "tiny").exists():
         shutil.copytree(policy, root / "policies" / "tiny")
     save_suite(root / "edge.json", sample_layouts((10, 10), 8, 20, 7).layouts())
     (root / "requirements.yaml").write_text(yaml.safe_dump(REQUIREMENTS))
+    (root / "ffa.yaml").write_text(yaml.safe_dump(FFA))
+    write_policy(root)
     cfg = {"name": "gate-e2e", "seed": 1, "max_steps": 120, "chunk": 40, "workers": 1,
            "navigators": [{"name": "heuristic"}],
            "candidates": [{"policy": "policies/tiny", "shield": "mask+rta"}],
            "paper": {"episodes": 40, "configurations": [[12, 10]]},
            "suites": [{"name": "edge-cases", "file": "edge.json"}],
-           "requirements": "requirements.yaml",
+           "requirements": "requirements.yaml", "ffa": "ffa.yaml",
            "comparisons": {"alpha": 0.05, "runs": [
                {"suite": "paper-*", "margin": 0.2, "min_episodes": 40},
                {"suite": "edge-cases", "per_layout": True, "min_episodes": 1}]},
@@ -81,7 +123,8 @@ def released(project: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
     from assure.gate.release import release
 
     out = tmp_path_factory.mktemp("released") / "releases"
-    return release("policies/tiny", project / "out", out, root=project, first_release=True)
+    return release("policies/tiny", project / "out", out, root=project, first_release=True,
+                   policy_file=project / "policy.yaml")
 
 
 def rerun_as(project: Path, root: Path, name: str) -> Path:
@@ -93,3 +136,25 @@ def rerun_as(project: Path, root: Path, name: str) -> Path:
     (root / "campaign.yaml").write_text(yaml.safe_dump({**cfg, "name": name}))
     run_campaign(root / "campaign.yaml", out=root / "out")
     return root / "out"
+
+
+def null_policy(source: Path, target: Path, north: bool = False) -> Path:
+    """A copy of a policy folder whose action head is zeroed: every move 1/4, or, with
+    ``north``, a bias that puts (nearly) all weight on north. Re-manifested, so it loads as
+    any policy folder does."""
+    import torch
+    from safetensors.torch import save_file
+
+    from assure.training.artifact import read_manifest, read_weights, write_manifest
+
+    shutil.copytree(source, target)
+    weights = read_weights(target / "policy.safetensors")
+    weights["action_net.weight"] = torch.zeros_like(weights["action_net.weight"])
+    bias = torch.zeros_like(weights["action_net.bias"])
+    if north:
+        bias[0] = 50.0  # softmax: north with probability 1 - 3e-22
+    weights["action_net.bias"] = bias
+    save_file({k: v.contiguous() for k, v in weights.items()}, target / "policy.safetensors")
+    manifest = read_manifest(target)
+    write_manifest(target, {k: v for k, v in manifest.items() if k != "files"})
+    return target

@@ -18,7 +18,7 @@ from .conftest import rerun_as, write_project
 
 
 def _gate(evidence: Path, **kw):
-    return run_gate(evidence, root=evidence.parent, **kw)
+    return run_gate(evidence, root=evidence.parent, policy=evidence.parent / "policy.yaml", **kw)
 
 
 def test_good_evidence_passes_and_releases_with_its_candidate(evidence):
@@ -26,7 +26,8 @@ def test_good_evidence_passes_and_releases_with_its_candidate(evidence):
     assert result.passed, (result.failed, result.missing, result.forged, result.stale)
     assert result.candidate == "policies/tiny@mask+rta"
     target = release("policies/tiny", evidence, evidence.parent / "releases",
-                     root=evidence.parent, first_release=True)
+                     root=evidence.parent, first_release=True,
+                     policy_file=evidence.parent / "policy.yaml")
     record = json.loads((target / "release.json").read_text())
     assert record["candidate"]["shield"] == "mask+rta"
     assert record["requirements"] == {"REQ-G1": "holds", "REQ-G2": "holds"}
@@ -109,7 +110,8 @@ def test_kind_9_a_clearly_worse_candidate_fails_against_the_released_baseline(
     # The same policy with a step limit too short to arrive: far fewer successes.
     root = tmp_path / "worse"
     run_campaign(write_project(root, mlp_policy, max_steps=4), out=root / "out")
-    result = run_gate(root / "out", baseline_dir=released, root=root)
+    result = run_gate(root / "out", baseline_dir=released, root=root,
+                      policy=root / "policy.yaml")
     assert not result.passed
     assert any("inferior" in r for r in result.regressions)
 
@@ -119,7 +121,8 @@ def test_kind_10_a_baseline_run_the_candidate_lacks_fails_as_missing(released, t
     root = tmp_path / "nosuite"
     cfg = write_project(root, mlp_policy, suites=[])
     run_campaign(cfg, out=root / "out")
-    result = run_gate(root / "out", baseline_dir=released, root=root)
+    result = run_gate(root / "out", baseline_dir=released, root=root,
+                      policy=root / "policy.yaml")
     assert not result.passed
     assert any("candidate did not" in r for r in result.regressions)
 
@@ -155,14 +158,16 @@ def test_a_baseline_that_is_not_evidence_and_an_unknown_candidate_are_input_erro
 
 def test_gate_cli_exit_codes_and_junit(evidence, run_cli):
     junit = evidence / "gate.xml"
+    policy = str(evidence.parent / "policy.yaml")
     ok = run_cli("gate", "--evidence", str(evidence), "--root", str(evidence.parent),
-                 "--junit", str(junit))
+                 "--junit", str(junit), "--policy", policy)
     assert ok.code == 0 and "gate: PASS" in ok.out
     assert "assure.gate[policies/tiny@mask+rta]" in junit.read_text()
     bad = run_cli("gate", "--evidence", str(evidence), "--candidate", "policies/nope")
     assert bad.code == 2 and bad.err.startswith("assure: error:")
     (evidence / "results.json").write_text((evidence / "results.json").read_text() + " ")
-    failed = run_cli("gate", "--evidence", str(evidence), "--root", str(evidence.parent))
+    failed = run_cli("gate", "--evidence", str(evidence), "--root", str(evidence.parent),
+                     "--policy", policy)
     assert failed.code == 1 and "forged" in failed.out
 
 
@@ -177,5 +182,6 @@ def test_kind_11_with_a_signing_key_an_unsigned_policy_is_refused(evidence, monk
     signed = _gate(evidence)
     assert signed.passed, signed.forged
     target = release("policies/tiny", evidence, evidence.parent / "releases",
-                     root=evidence.parent, first_release=True)
+                     root=evidence.parent, first_release=True,
+                     policy_file=evidence.parent / "policy.yaml")
     assert json.loads((target / "release.json").read_text())["signed_by"]

@@ -20,7 +20,7 @@ pytest.importorskip("onnxruntime")
 from assure.campaign.run import run_campaign  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "gate"))
-from conftest import REQUIREMENTS, write_project  # noqa: E402
+from conftest import FFA, REQUIREMENTS, write_policy, write_project  # noqa: E402
 
 SCHEMA = Path(__file__).parents[2] / "docs" / "results.schema.json"
 
@@ -48,6 +48,10 @@ def _with_equivalence_requirement(root: Path) -> None:
     reqs = copy.deepcopy(REQUIREMENTS)
     reqs["requirements"].append(EQUIVALENCE)
     (root / "requirements.yaml").write_text(yaml.safe_dump(reqs))
+    ffa = copy.deepcopy(FFA)  # the FFA row cites it back (the policy checks the trace)
+    ffa["functions"][0]["deviations"][0]["requirements"].append("REQ-E1")
+    (root / "ffa.yaml").write_text(yaml.safe_dump(ffa))
+    write_policy(root)
 
 
 def test_onnx_candidate_is_judged_and_gated_like_its_policy(tmp_path: Path, mlp_policy: Path,
@@ -71,7 +75,8 @@ def test_onnx_candidate_is_judged_and_gated_like_its_policy(tmp_path: Path, mlp_
     judged = {r.id: r.verdict for r in case.requirements}
     assert judged["REQ-G1"] in ("holds", "fails") and judged["REQ-G2"] in ("holds", "fails")
     gate = run_cli("gate", "--evidence", str(root / "out"), "--root", str(root),
-                   "--candidate", "deploy/tiny.onnx@mask+rta")
+                   "--candidate", "deploy/tiny.onnx@mask+rta",
+                   "--policy", str(root / "policy.yaml"))
     assert gate.code == (0 if case.verdict == "holds" else 1), gate.out + gate.err
 
 
@@ -97,7 +102,8 @@ def test_deployment_equivalence_is_evidence_and_gates(tmp_path: Path, mlp_policy
     assert not found["source_matches"] and found["max_prob_diff"] > 0.01
     case = outcome.evidence.cases[0]
     assert {r.id: r.verdict for r in case.requirements}["REQ-E1"] == "fails"
-    gate = run_cli("gate", "--evidence", str(other / "out"), "--root", str(other))
+    gate = run_cli("gate", "--evidence", str(other / "out"), "--root", str(other),
+                   "--policy", str(other / "policy.yaml"))
     assert gate.code == 1 and "REQ-E1" in gate.out
     saved = json.loads((other / "out" / "results.json").read_text())
     assert saved["equivalence"] == outcome.results["equivalence"]

@@ -51,12 +51,14 @@ def test_a_line_every_tenth_of_the_work_units():
 def test_the_diff_is_the_gates_own_comparison(reviewed, released, tmp_path):
     from assure.gate.release import release
 
+    policy = reviewed.root / "policy.yaml"
     target = release("policies/tiny", released.out, tmp_path / "releases", root=released.root,
-                     first_release=True)  # the gate's baseline is a release
-    diff = release_diff(reviewed.out, target, reviewed.root)
-    of_evidence = release_diff(reviewed.out, released.out, reviewed.root)  # no gate: no release
+                     first_release=True, policy_file=released.root / "policy.yaml")
+    diff = release_diff(reviewed.out, target, reviewed.root, policy=policy)
+    of_evidence = release_diff(reviewed.out, released.out, reviewed.root,
+                               policy=policy)  # no gate: no release
     assert [c.runs for c in of_evidence.candidates] == [c.runs for c in diff.candidates]
-    gate = run_gate(reviewed.out, baseline_dir=target, root=reviewed.root)
+    gate = run_gate(reviewed.out, baseline_dir=target, root=reviewed.root, policy=policy)
     (cand,) = diff.candidates
     assert cand.gate == "fail" and not gate.passed
     shown = {r.key: r.comparison for r in cand.runs if r.comparison is not None}

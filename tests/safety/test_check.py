@@ -25,11 +25,15 @@ CONFIGS = [(32, 32), (32, 64), (32, 128), (32, 256), (64, 64), (64, 128), (64, 2
 
 def run(size: int = 32, k: int = 32, shield: str = "mask", episodes: int = 2000, **extra) -> dict:
     """A results-contract RUN with the counts a criterion reads."""
-    base = {"navigator": "policies/ppo-lstm-8", "suite": f"paper-{size}-{k}", "size": size,
+    base = {"kind": "paper", "navigator": "policies/ppo-lstm-8", "suite": f"paper-{size}-{k}",
+            "size": size,
             "n_obstacles": k, "shield": shield, "fault": "none", "deterministic": False,
             "episodes": episodes, "successes": episodes, "collisions": 0, "timeouts": 0,
             "halted": 0, "solvable": episodes, "halted_unsolvable": 0}
-    return base | extra
+    out = base | extra
+    if not out["suite"].startswith("paper-") and "kind" not in extra:  # a suite run
+        out |= {"kind": "suite", "size": None, "n_obstacles": None}
+    return out
 
 
 def judged(*runs: dict, shield: str = "mask", **sections) -> dict:

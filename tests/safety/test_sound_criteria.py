@@ -22,9 +22,13 @@ POLICY = "policies/ppo-lstm-8"
 
 def run(suite: str = "paper-32-32", shield: str = "mask+rta", episodes: int = 2000,
         **counts) -> dict:
-    base = {"navigator": POLICY, "suite": suite, "shield": shield, "fault": "none",
-            "episodes": episodes, "successes": episodes, "collisions": 0, "timeouts": 0,
-            "halted": 0, "solvable": episodes, "halted_unsolvable": 0}
+    kind, size, k = "suite", None, None
+    if suite.startswith("paper-"):  # a paper run says so, with its configuration
+        kind, (size, k) = "paper", map(int, suite.split("-")[1:3])
+    base = {"kind": kind, "size": size, "n_obstacles": k, "navigator": POLICY, "suite": suite,
+            "shield": shield, "fault": "none", "episodes": episodes, "successes": episodes,
+            "collisions": 0, "timeouts": 0, "halted": 0, "solvable": episodes,
+            "halted_unsolvable": 0}
     return base | counts
 
 

@@ -143,3 +143,26 @@ def test_one_way_links_are_defects() -> None:
     reqs = requirements({"id": "REQ-A", "ffa_rows": ["FFA-2"]})
     defects = trace_defects(build_trace_graph(ffa(), reqs))
     assert len(defects) == 1 and "FFA row FFA-3 lists requirement REQ-A" in defects[0]
+
+
+def test_derived_from_a_requirement_only_the_ffa_cites_is_a_defect_not_a_crash() -> None:
+    # FFA-2 cites REQ-Z, which no requirement defines; REQ-A derives from it. The graph held
+    # REQ-Z as an edge end without a kind, and the trace used to raise KeyError: 'kind'.
+    reqs = requirements({"id": "REQ-A", "ffa_rows": ["FFA-2", "FFA-3"],
+                         "derived_from": ["REQ-Z"]})
+    defects = trace_defects(build_trace_graph(ffa({"FFA-2": ["REQ-A", "REQ-Z"]}), reqs))
+    dangling = [d for d in defects if "requirement 'REQ-Z'" in d]
+    assert len(dangling) == 1 and "FFA-2" in dangling[0] and "REQ-A" in dangling[0]
+
+
+def test_requirements_check_names_the_missing_parent_in_one_line(tmp_path: Path,
+                                                                 run_cli) -> None:
+    import yaml
+
+    data = yaml.safe_load(default_requirements_path().read_text())
+    data["requirements"] = [r for r in data["requirements"] if r["id"] != "REQ-001"]
+    path = tmp_path / "no-req-001.yaml"
+    path.write_text(yaml.safe_dump(data))
+    found = run_cli("requirements", "check", str(path))
+    assert "Traceback" not in found.err and "KeyError" not in found.err
+    assert "dangling reference: requirement 'REQ-001'" in found.out
