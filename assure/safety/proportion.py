@@ -52,7 +52,7 @@ def check_proportion(
 def describe(crit: Proportion, results: dict[str, Any] | None = None) -> str:
     """The selection in words: ``suite paper-*, shield mask|mask+rta, fault none``."""
     sel = crit.select.model_dump(exclude_defaults=True)
-    parts = [f"{k} {'|'.join(v) if isinstance(v, list) else v}" for k, v in sel.items()]
+    parts = [f"{k} {'|'.join(map(str, v)) if isinstance(v, list) else v}" for k, v in sel.items()]
     text = ", ".join(parts) or "any run"
     shield = candidate_shield(results or {})
     if DEPLOYED in crit.select.shield and shield:

@@ -1,6 +1,7 @@
 """Vacuous acceptance criteria: ones no result could fail, or that would hold on nothing.
 
-A criterion that cannot fail (a proportion with no limit, ``count >= 0``, ``>= -inf``) or
+A criterion that cannot fail (a proportion with no limit, ``count >= 0``, ``>= -inf``), one
+whose limit nearly every result meets (``min_lower: 1e-9``, ``max_upper: 0.999``), or one
 that holds on zero runs or trials (an empty list counted ``<= 5``, ``min_trials: 0``) is
 no evidence. ``assure requirements check`` lists each as a trace defect, and the checks
 judge such a criterion no-evidence, so a file that skipped the check still cannot pass on it.
@@ -12,6 +13,11 @@ import math
 
 from assure.safety.criteria import OPS, coefficients
 from assure.safety.requirements import LOWER_LIMITS, Proportion, Value
+
+TRIVIAL = 0.01
+"""A rate limit this close to 0 (lower limits) or 1 (upper ones) is trivially satisfiable:
+``min_lower: 1e-9`` holds once a single success is seen. The semantic check beside it is the
+null-policy controls (assure.safety.controls): a criterion a control meets is flagged."""
 
 
 def vacuity(crit: Proportion | Value) -> list[str]:
@@ -41,6 +47,12 @@ def _limits(crit: Proportion) -> list[str]:
         shown = ", ".join(f"{n} {v:g}" for n, v in limits.items())
         return [f"its limits ({shown}) hold for every rate, so no result could fail it; fix: "
                 "give the limit the requirement states"]
+    if not any(_binds(name, value, TRIVIAL) for name, value in limits.items()):
+        shown = ", ".join(f"{n} {v:g}" for n, v in limits.items())
+        return [f"its limits ({shown}) are within {TRIVIAL:g} of a rate every result meets "
+                "(a lower limit at or below 1%, an upper one at or above 99%), so nearly any "
+                "result holds it, a navigator's that learned nothing too; fix: give the limit "
+                "the requirement states"]
     events = coefficients(crit.events)
     if crit.upper_side and not any(events.values()):
         return [f"its events '{crit.events}' are always 0, so no result could fail it; fix: "
@@ -51,11 +63,12 @@ def _limits(crit: Proportion) -> list[str]:
     return []
 
 
-def _binds(name: str, value: float) -> bool:
-    """Whether some rate could break this limit (rates and bounds lie in [0, 1])."""
+def _binds(name: str, value: float, slack: float = 0.0) -> bool:
+    """Whether some rate more than ``slack`` from the easy end could break this limit
+    (rates and bounds lie in [0, 1])."""
     if name == "max_events":
         return True
-    return value > 0 if name in LOWER_LIMITS else value < 1
+    return value > slack if name in LOWER_LIMITS else value < 1 - slack
 
 
 def _same(a: dict[str, int], b: dict[str, int]) -> bool:

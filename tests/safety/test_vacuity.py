@@ -63,6 +63,12 @@ VACUOUS = {
                            "        min_trials: 100\n        max_upper: 1", "hold for every rate"),
     "lower bound of zero": ("events: successes\n        trials: episodes\n"
                             "        min_trials: 100\n        min_lower: 0", "hold for every rate"),
+    "trivial lower bound": ("events: successes\n        trials: episodes\n"
+                            "        min_trials: 100\n        min_lower: 1.0e-9",
+                            "nearly any result"),
+    "trivial upper bound": ("events: collisions\n        trials: episodes\n"
+                            "        min_trials: 100\n        max_upper: 0.999",
+                            "nearly any result"),
     "events always zero": ("events: collisions - collisions\n        trials: episodes\n"
                            "        min_trials: 100\n        max_events: 0", "are always 0"),
     "events are the trials": ("events: solvable\n        trials: solvable\n"
