@@ -55,8 +55,8 @@ distinctness_train: []
 comparisons:              # assure gate --baseline: non-inferiority against the released model
   alpha: 0.05             # family-wise, Holm across the compared runs
   runs:
-    - {suite: "paper-*", margin: 0.01, min_episodes: 2000}
-    - {suite: edge-cases, margin: 0.05, min_episodes: 200}
+    - {suite: "paper-*", margin: 0.01, min_episodes: 2000, metrics: [success, no-takeover, efficient]}
+    - {suite: edge-cases, margin: 0.05, min_episodes: 200, metrics: [success, no-takeover, efficient]}
     - {suite: "counterexamples-*", per_layout: true, min_episodes: 1}
 
 faults:                   # where the shield's guarantee ends (paper Sect. 6.2.1; docs/shield.md)

@@ -25,8 +25,8 @@ required: [REQ-001, REQ-002, REQ-003, REQ-004, REQ-005, REQ-006, REQ-017]
 comparisons:              # assure gate --baseline: non-inferiority against the release
   alpha: 0.05             # family-wise, Holm across the compared runs
   runs:
-    - {suite: "paper-*", margin: 0.01, min_episodes: 2000}
-    - {suite: edge-cases, margin: 0.05, min_episodes: 200}
+    - {suite: "paper-*", margin: 0.01, min_episodes: 2000, metrics: [success, no-takeover, efficient]}
+    - {suite: edge-cases, margin: 0.05, min_episodes: 200, metrics: [success, no-takeover, efficient]}
     - {suite: "counterexamples-*", per_layout: true, min_episodes: 1}
 
 campaign:                 # the least the candidate's campaign must have flown

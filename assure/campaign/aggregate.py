@@ -46,13 +46,22 @@ def _run_record(units: list[Unit], store: ResultStore, tags: Tags) -> RunRecord:
         outcomes=tuple(str(v) for v in columns["outcome"]),
         stats={**_no_fallback(first.shield),
                **{k: v for k, v in summary.items() if k not in COUNTS and k not in IDENTITY},
-               **_risk_stats(first, columns)},
+               **_risk_stats(first, columns), **_per_episode(columns)},
         tags_outcomes=_tags_outcomes(columns, suite_tags) if suite_tags else None,
         layout_source=src.digest(),
         layout_labels=(tuple(str(v) for v in columns["layout"])
                        if first.kind == RunKind.SUITE else None),
         configuration=_configuration(first), risk=risk_record(first.risk),
     )
+
+
+def _per_episode(columns: dict[str, np.ndarray]) -> dict[str, list[int]]:
+    """Per-episode shortest path (-1: unreachable) and fallback takeovers, for the gate's
+    paired comparisons beyond success (assure.gate.baseline.episode_events)."""
+    out = {"episode_optimal": [int(v) for v in columns["optimal"]]}
+    if "rta_takeovers" in columns:
+        out["episode_takeovers"] = [int(v) for v in columns["rta_takeovers"]]
+    return out
 
 
 def _no_fallback(shield: str) -> dict[str, int]:

@@ -1,8 +1,9 @@
 """Candidate against a released baseline: runs matched by (suite, shield, fault).
 
-Which runs are compared, and at what margin, comes from the candidate campaign's
-``comparisons`` (its config): each paper configuration and the edge-case suite by a
-non-inferiority bound (assure.gate.noninferiority), regression suites layout by layout
+Which runs are compared, on which metrics and at what margin, comes from the release
+policy's ``comparisons`` (assure.gate.policy): each paper configuration and the edge-case
+suite by a non-inferiority bound (assure.gate.noninferiority) on success, on episodes
+without a fallback takeover and on efficient successes, regression suites layout by layout
 (assure.gate.layout_regressions). Runs are paired when both ran the same layouts in the
 same order (the same layout source), else compared unpaired.
 """
@@ -60,7 +61,10 @@ def compare_with_baseline(
                 continue
             regressions += layout_regressions(_episodes(other), _episodes(run))
             continue
-        pairs.append(_pair(key, other, run, rule))
+        for metric in rule.get("metrics") or ["success"]:
+            pair = _pair(key, other, run, rule, metric)
+            if pair is not None:
+                pairs.append(pair)
     return BaselineVerdict(compare_runs(pairs, alpha), regressions, missing)
 
 
@@ -75,16 +79,49 @@ def _rule(spec: dict[str, Any], suite: str) -> dict[str, Any] | None:
                 None)
 
 
-def _pair(key: RunKey, mine: RunRecord | None, base: RunRecord, rule: dict) -> RunPair:
+def _pair(key: RunKey, mine: RunRecord | None, base: RunRecord, rule: dict,
+          metric: str = "success") -> RunPair | None:
+    """One run's comparison on one metric (success keeps the run's own key); None when the
+    baseline's run does not record what the metric reads (a release of an older format)."""
+    theirs = episode_events(base, metric)
+    if theirs is None:
+        return None
+    ours = None if mine is None else episode_events(mine, metric)
     paired = mine is not None and mine.layout_source == base.layout_source and bool(
         base.layout_source) and len(mine.outcomes) == len(base.outcomes)
-    return RunPair(key, None if mine is None else _wins(mine), _wins(base), paired=paired,
+    name = key if metric == "success" else (*key, METRICS[metric])
+    return RunPair(name, ours, theirs, paired=paired and ours is not None,
                    margin=float(rule.get("margin", 0.01)),
                    min_episodes=int(rule.get("min_episodes", 100)))
 
 
-def _wins(run: RunRecord) -> list[bool]:
-    return [o == Outcome.SUCCESS for o in run.outcomes]
+METRICS = {"success": "success", "no-takeover": "no fallback takeover",
+           "efficient": "success within 1.5x the shortest path"}
+"""What each compared metric counts per episode (the key part that names it)."""
+EFFICIENT = 1.5
+"""A success counts as efficient when its path is at most this times the shortest one."""
+
+
+def episode_events(run: RunRecord, metric: str) -> list[bool] | None:
+    """Per episode, whether the metric's event happened (None: the run does not record it).
+
+    ``success``: reached the anomaly; ``no-takeover``: the runtime-assurance fallback never
+    took over (the navigator's own episode); ``efficient``: reached it on a path at most
+    1.5 times the shortest (the per-episode side of SPL).
+    """
+    wins = [o == Outcome.SUCCESS for o in run.outcomes]
+    if metric == "success":
+        return wins
+    if metric == "no-takeover":
+        takeovers = run.stats.get("episode_takeovers")
+        if takeovers is None:  # without the rta part nothing takes over
+            return None if "rta" in run.shield.split("+") else [True] * len(wins)
+        return [t == 0 for t in takeovers]
+    optimal = run.stats.get("episode_optimal")
+    if optimal is None or len(optimal) != len(wins):
+        return None
+    return [w and 0 <= best and steps <= EFFICIENT * best
+            for w, steps, best in zip(wins, run.lengths, optimal, strict=True)]
 
 
 def _episodes(run: RunRecord) -> list[tuple[str, bool]]:

@@ -4,6 +4,8 @@ records its own, which the gate checks against the policy's and never obeys)."""
 
 from __future__ import annotations
 
+from typing import Literal
+
 from pydantic import BaseModel, ConfigDict, Field
 
 
@@ -24,6 +26,13 @@ class ComparedRuns(Strict):
     """Fewer episodes than this: insufficient, not a pass."""
     per_layout: bool = False
     """Compare layout by layout (small regression suites) instead of by a bound."""
+    metrics: list[Literal["success", "no-takeover", "efficient"]] = ["success"]
+    """What is compared per episode (assure.gate.baseline.episode_events): ``success``,
+    ``no-takeover`` (the fallback never took over: the navigator's own share) and
+    ``efficient`` (a success on a path at most 1.5 times the shortest: path length)."""
+
+
+ALL_METRICS = ["success", "no-takeover", "efficient"]
 
 
 class Comparisons(Strict):
@@ -32,8 +41,8 @@ class Comparisons(Strict):
     alpha: float = Field(0.05, gt=0, lt=0.5)
     """Family-wise error rate over the compared runs (Holm)."""
     runs: list[ComparedRuns] = [
-        ComparedRuns(suite="paper-*", margin=0.01, min_episodes=2000),
-        ComparedRuns(suite="edge-cases", margin=0.05, min_episodes=200),
+        ComparedRuns(suite="paper-*", margin=0.01, min_episodes=2000, metrics=ALL_METRICS),
+        ComparedRuns(suite="edge-cases", margin=0.05, min_episodes=200, metrics=ALL_METRICS),
         ComparedRuns(suite="counterexamples-*", per_layout=True, min_episodes=1),
     ]
     """Matched by (suite, shield, fault) with the candidate's deployed shield, no fault."""

@@ -290,7 +290,8 @@ def _looser_comparisons(a: Comparisons, b: Comparisons) -> list[str]:
         if new is None:
             found.append(f"comparison of {old.suite} dropped")
         elif new.margin > old.margin or new.min_episodes < old.min_episodes or (
-                new.per_layout != old.per_layout):
+                new.per_layout != old.per_layout) or any(
+                m not in new.metrics for m in old.metrics):
             found.append(f"comparison of {old.suite} loosened ({new.model_dump()} against "
                          f"{old.model_dump()})")
     return found

@@ -108,6 +108,10 @@ def compared(policy: ReleasePolicy, recorded: dict[str, Any] | None) -> list[str
         elif not rule.per_layout and not _at_most(mine.get("margin"), rule.margin):
             found.append(f"comparisons: {rule.suite} margin {mine.get('margin')!r}; the "
                          f"policy allows at most {rule.margin:g}")
+        dropped = [m for m in rule.metrics if m not in (mine.get("metrics") or ["success"])]
+        if dropped and not rule.per_layout:
+            found.append(f"comparisons: {rule.suite} does not compare {', '.join(dropped)}; "
+                         "the policy compares it")
         if not _at_least(mine.get("min_episodes"), rule.min_episodes):
             found.append(f"comparisons: {rule.suite} min_episodes {mine.get('min_episodes')!r}"
                          f"; the policy asks for at least {rule.min_episodes}")

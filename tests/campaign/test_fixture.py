@@ -22,7 +22,13 @@ rewrites the expected files and says why. The results contract (issue 22) moved 
 into assure/results/ and added one thing only: results.json's ``format`` marker, checked
 apart here; the rest of both files is as it was. Evidence that proves itself (issue 24)
 added results.json's ``environment`` (the machine's interpreter and package versions, left
-out of the comparison like the code fingerprint); nothing else changed.
+out of the comparison like the code fingerprint); nothing else changed. The release policy
+(issue 23) added, on purpose: per-run ``moves``, ``takeover_episodes`` and per-episode
+``episode_optimal`` (and ``episode_takeovers`` behind rta), zero fallback counts behind
+shields without rta, the ``conditions`` section and the comparisons' ``metrics``; REQ-002
+required and selecting by run kind (items now for every unshielded paper run, all
+no-evidence here), REQ-017, and their FFA links (so the requirements and FFA hashes). Every
+run field and verdict that was there before is unchanged.
 """
 
 import json

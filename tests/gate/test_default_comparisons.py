@@ -16,7 +16,8 @@ CONFIG = Path(__file__).parents[2] / "scenarios" / "campaign.yaml"
 
 
 def _compared_runs(cfg) -> list[tuple[str, int, float]]:
-    """(suite, episodes, margin) of every run the default comparison bounds."""
+    """(suite, episodes, margin) of every comparison the default config bounds (one per run
+    and metric)."""
     from assure.scenarios import generate_suite
 
     suites = {s.name: s for s in cfg.suites}
@@ -26,18 +27,19 @@ def _compared_runs(cfg) -> list[tuple[str, int, float]]:
             continue
         if rule.suite == "paper-*":
             out += [(f"paper-{s}-{k}", cfg.paper.episodes, rule.margin)
-                    for s, k in cfg.paper.configurations]
+                    for s, k in cfg.paper.configurations for _ in rule.metrics]
         elif rule.suite in suites:
             n = len(generate_suite(CONFIG.parents[1] / suites[rule.suite].generate))
             assert n >= rule.min_episodes
-            out.append((rule.suite, n, rule.margin))
+            out += [(rule.suite, n, rule.margin) for _ in rule.metrics]
     return out
 
 
 def test_every_default_compared_run_can_pass_unchanged():
     cfg = load_campaign(CONFIG)
     runs = _compared_runs(cfg)
-    assert len(runs) == 9  # eight paper configurations and the edge-case suite
+    # eight paper configurations and the edge-case suite, each on three metrics
+    assert len(runs) == 27
     level = cfg.comparisons.alpha / len(runs)  # the strictest Holm level
     for suite, episodes, margin in runs:
         worst = max(supported_margin(int(episodes * p), episodes, level, paired=True)
