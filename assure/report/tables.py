@@ -104,6 +104,36 @@ def shield_rows(results: dict[str, Any]) -> list[dict[str, Any]]:
     return out
 
 
+def control_rows(results: dict[str, Any]) -> list[dict[str, Any]]:
+    """Each candidate beside the null-policy controls behind its shield, per paper
+    configuration: successes, the fallback's share of the moves and of the episodes
+    (assure.safety.controls; what REQ-017 bounds)."""
+    runs = [r for r in results.get("runs") or [] if paper_config(r) is not None]
+    controls = {"uniform", "north"}
+    out = []
+    for cand in results.get("candidates") or []:
+        shield = cand.get("shield")
+        for nav in [cand.get("policy"), *sorted(controls)]:
+            mine = [r for r in runs if run_key(r, "navigator") == nav
+                    and run_key(r, "shield") == shield]
+            if not mine:
+                continue
+            out.append({"navigator": nav, "shield": shield, "control": nav in controls,
+                        "cells": [(paper_config(r), _control_cell(r))
+                                  for r in sorted(mine, key=lambda r: _config_key(
+                                      paper_config(r) or "0/0"))]})
+    return out
+
+
+def _control_cell(run: dict[str, Any]) -> str:
+    n, moves = run.get("episodes") or 0, run.get("moves") or 0
+    fallback, takeovers = run.get("fallback_steps"), run.get("takeover_episodes")
+    if not n or not isinstance(fallback, int) or not isinstance(takeovers, int):
+        return f"{run.get('successes', '–')}/{n}"
+    share = fallback / moves if moves else 0.0
+    return f"{run.get('successes')}/{n}; {share:.1%} of moves; {takeovers / n:.1%} of episodes"
+
+
 def fmt_value(v: Any) -> str:
     """A figure for a table cell."""
     if v is None:

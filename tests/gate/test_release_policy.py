@@ -243,7 +243,7 @@ def test_the_shipped_policy_loads_and_holds_the_shipped_requirements():
 
 @pytest.mark.parametrize("north", [False, True], ids=["zero-weight", "always-north"])
 @pytest.mark.parametrize("shield", ["mask+rta", "mask"])
-def test_a_null_policy_candidate_is_refused(root, mlp_policy, north, shield):
+def test_a_null_policy_candidate_is_refused(root, mlp_policy, north, shield, run_cli):
     # Issue 23, Why 1: a policy that learned nothing, behind the shield that does its work.
     # Behind mask+rta the fallback earns REQ-G1 and REQ-G2 for it, and for the controls as
     # well: the gate says the requirements cannot tell them apart. Behind the mask alone
@@ -261,6 +261,10 @@ def test_a_null_policy_candidate_is_refused(root, mlp_policy, north, shield):
             "uniform@mask+rta", "north@mask+rta"]
         assert all("cannot tell a navigator that learned nothing" in line
                    for line in result.non_discriminating)
+        said = run_cli("gate", "--evidence", str(root / "null"), "--root", str(root),
+                       "--policy", str(root / "controls.yaml"))
+        assert said.code == 1 and "verdict      non-discriminating" in said.out
+        assert "control      uniform@mask+rta: no required requirement fails" in said.out
     else:
         assert result.verdict == "fail" and result.failed == ["REQ-G2"]
         assert all(c.failed == ["REQ-G2"] for c in result.controls)
@@ -300,3 +304,19 @@ def test_a_requirement_on_the_navigators_own_share_refuses_it_and_the_controls(
     assert result.failed == ["REQ-G3"]
     assert all(c.discriminated and c.failed == ["REQ-G3"] for c in result.controls)
     assert all("REQ-G3.1" not in c.met_criteria() for c in result.controls)
+
+
+def test_a_campaign_that_fails_after_judging_leaves_no_evidence(root, mlp_policy,
+                                                                monkeypatch):
+    # Issue 23, Why 5: the campaign crashed writing its report and left an evidence.json
+    # behind that the gate then passed.
+    def broken(*args, **kwargs):
+        raise InputError("report: cannot be written")
+
+    monkeypatch.setattr("assure.campaign.safety_case.write_report_bundle", broken)
+    cfg = write_project(root, mlp_policy)
+    with pytest.raises(InputError, match="cannot be written"):
+        run_campaign(cfg, out=root / "out")
+    assert not (root / "out" / "evidence.json").exists()
+    with pytest.raises(InputError, match="no evidence.json"):
+        gate(root)
