@@ -175,3 +175,41 @@ def test_a_real_campaign_judged_per_candidate(reqs, policy, shield) -> None:
         "holds", "0 collisions in 16 episodes: collision probability under 17.1% at 95%")}
     assert list(items(ev, "REQ-001.1")) == [f"REQ-001.1/{policy}/{shield}"]
     assert ev.get("REQ-001").verdict == "no-evidence"  # two of the eight paper configurations
+
+
+def test_a_suite_named_like_a_paper_configuration_is_no_paper_run(reqs) -> None:
+    # Issue 23, Why 3: eight suites named paper-* (each 2000 copies of a 2x1 grid) stood in
+    # for the paper configurations. A run counts only under the name its kind gives it.
+    fake = [{**run(f"paper-{s}-{k}"), "kind": "suite", "size": None, "n_obstacles": None}
+            for s, k in CONFIGS]
+    ev = check_requirements(reqs, judged(*fake))
+    assert ev.get("REQ-001").verdict == "no-evidence"
+    assert ev.get("REQ-003").verdict == "no-evidence"
+    # A paper run whose name is not its configuration does not count either.
+    liar = [{**run(f"paper-{s}-{k}"), "size": 2, "n_obstacles": 0} for s, k in CONFIGS]
+    assert check_requirements(reqs, judged(*liar)).get("REQ-001").verdict == "no-evidence"
+    honest = check_requirements(reqs, judged(*paper()))
+    assert {i.verdict for i in honest.get("REQ-001").items
+            if i.criterion == "REQ-001.1"} == {"holds"}
+
+
+def test_the_learned_share_of_the_work_refuses_a_navigator_the_fallback_carries(reqs) -> None:
+    # Issue 23, Why 1: REQ-017 reads the fallback's share (the shipped candidate's figures
+    # against the zero-weight policy's: 0.72% against 28% of moves on 32/128, say).
+    def share(fallback: float, takeovers: float) -> list[dict]:
+        return [run(f"paper-{s}-{k}", moves=100_000, fallback_steps=int(fallback * 100_000),
+                    takeover_episodes=int(takeovers * 2000)) for s, k in CONFIGS]
+
+    good = share(0.0072, 0.027)
+    good[3] = {**good[3], "fallback_steps": 15_490, "takeover_episodes": 668}  # 32/256
+    assert check_requirements(reqs, judged(*good)).get("REQ-017").verdict == "holds"
+    # 32/256's own limits (20%, 50%) do not carry over: 5% of moves on 32/128 fails there.
+    leaning = [*good]
+    leaning[2] = {**leaning[2], "fallback_steps": 5_000}
+    found = check_requirements(reqs, judged(*leaning)).get("REQ-017")
+    assert found.verdict == "fails"
+    assert [i.id for i in found.items if i.verdict == "fails"] == [
+        f"REQ-017.1/{POLICY}/paper-32-128"]
+    null = check_requirements(reqs, judged(*share(0.28, 0.98)))
+    assert null.get("REQ-017").verdict == "fails"
+    assert {i.verdict for i in null.get("REQ-017").items} == {"fails"}
