@@ -174,10 +174,10 @@ class ShieldedNavigator(NavigatorWrapper):
         """Keep to progress moves on a risk-weighted route (assure.shield.route); None: off."""
         self.model = risk or model or RiskOptions()
         """The assumed disturbance the route part prices (the risk part's own when on)."""
-        if route is not None:
-            # The route can forbid a deterministic navigator's move; its replacement is then
-            # spread over the progress moves, so rows are no longer one-hot.
-            self.stochastic = True
+        # The mask (and the route) can forbid a deterministic navigator's move; its
+        # replacement is then spread over the safe (progress) moves, so rows are no longer
+        # one-hot: an always-north navigator behind the mask draws among them.
+        self.stochastic = True
         if remember:
             self.name = f"{inner.name}+mask+memory"
 
