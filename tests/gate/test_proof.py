@@ -19,7 +19,7 @@ from assure.safety.evidence import write_evidence
 
 
 def _gate(evidence: Path, **kw):
-    return run_gate(evidence, root=evidence.parent, **kw)
+    return run_gate(evidence, root=evidence.parent, policy=evidence.parent / "policy.yaml", **kw)
 
 
 def _rejudge(evidence: Path, data: dict) -> None:
