@@ -182,7 +182,8 @@ def _control_units(cfg: CampaignConfig, root: Path, quick: bool, planned: set[tu
         for shield in shields:
             base = {**navigator_fields(name, root), **shield_fields(cfg, shield),
                     "fault": "none", "deterministic": cfg.deterministic,
-                    "max_steps": cfg.max_steps, "code": code_fingerprint(), "kind": "paper"}
+                    "max_steps": cfg.max_steps, "code": code_fingerprint(), "kind": "paper",
+                    "environment": environment_fingerprint()}
             for size, k in configs:
                 run = {**base, "suite": f"paper-{size}-{k}",
                        "source": RandomLayouts(size, k, paper_seed(cfg.seed, size, k), n)}

@@ -183,7 +183,8 @@ def test_signed_evidence_verifies_and_may_skip_re_execution(evidence, tmp_path, 
                      "--root", str(evidence.parent))
     assert signed.code == 0, signed.err
     ok = run_cli("gate", "--evidence", str(evidence), "--root", str(evidence.parent),
-                 "--trusted-key", str(public), "--recheck", "0")
+                 "--trusted-key", str(public), "--recheck", "0",
+                 "--policy", str(evidence.parent / "policy.yaml"))
     assert ok.code == 0 and "signed by the trusted runner" in ok.out, ok.out + ok.err
 
 
@@ -208,7 +209,7 @@ def test_with_a_trusted_key_unsigned_and_mis_signed_evidence_is_refused(evidence
 
 def test_recheck_0_without_a_trusted_signature_is_refused(evidence, run_cli):
     bad = run_cli("gate", "--evidence", str(evidence), "--root", str(evidence.parent),
-                  "--recheck", "0")
+                  "--recheck", "0", "--policy", str(evidence.parent / "policy.yaml"))
     assert bad.code == 2 and "--recheck 0" in bad.err and len(bad.err.splitlines()) == 1
 
 
@@ -238,7 +239,7 @@ def test_the_gate_reads_no_input_outside_the_root_and_the_evidence(evidence, tmp
 
 
 def test_hashing_stops_at_the_first_changed_input(evidence):
-    for name in ("edge.json", "requirements.yaml"):
+    for name in ("edge.json", "campaign.yaml"):  # (the release policy pins requirements.yaml)
         path = evidence.parent / name
         path.write_text(path.read_text() + "\n")
     stale = [s for s in _gate(evidence).stale if s.startswith("input")]

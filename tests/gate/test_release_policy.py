@@ -25,7 +25,7 @@ from assure.gate.policy import load_policy
 from assure.gate.release import release
 from assure.world.suite import load_suite, save_suite
 
-from .conftest import REQUIREMENTS, null_policy, write_policy, write_project
+from .conftest import REQUIREMENTS, null_policy, rerun_as, write_policy, write_project
 
 
 @pytest.fixture
@@ -95,17 +95,17 @@ def test_relaxed_thresholds_are_refused(root, mlp_policy):
     assert any("judged on mine.yaml" in s for s in result.shortfalls)
 
 
-def test_empty_comparisons_are_refused(root, mlp_policy, project):
+def test_empty_comparisons_are_refused(root, mlp_policy, released):
     result = rerun(root, mlp_policy, comparisons={"alpha": 0.05, "runs": []})
     assert not result.passed
     assert any("comparisons: paper-* is not compared" in s for s in result.shortfalls)
     assert any("comparisons: edge-cases is not compared" in s for s in result.shortfalls)
     # Against a baseline the policy's comparisons are made all the same.
-    versus = gate(root, baseline_dir=project / "out")
+    versus = gate(root, baseline_dir=released)
     assert {c.key[0] for c in versus.baseline.comparisons} == {"paper-12-10"}
 
 
-def test_a_widened_margin_and_a_raised_alpha_are_refused(root, mlp_policy, project):
+def test_a_widened_margin_and_a_raised_alpha_are_refused(root, mlp_policy, released):
     loose = {"alpha": 0.49, "runs": [
         {"suite": "paper-*", "margin": 0.99, "min_episodes": 1},
         {"suite": "edge-cases", "per_layout": True, "min_episodes": 1}]}
@@ -115,7 +115,7 @@ def test_a_widened_margin_and_a_raised_alpha_are_refused(root, mlp_policy, proje
     assert "alpha 0.49 recorded; the policy allows at most 0.05" in said
     assert "paper-* margin 0.99; the policy allows at most 0.2" in said
     assert "paper-* min_episodes 1; the policy asks for at least 40" in said
-    versus = gate(root, baseline_dir=project / "out")
+    versus = gate(root, baseline_dir=released)
     assert {c.margin for c in versus.baseline.comparisons} == {0.2}
 
 
@@ -186,22 +186,19 @@ def test_other_run_conditions_are_refused(root, mlp_policy):
     assert "moves deterministic" in said and "the policy asks for sampled moves" in said
 
 
-def test_release_records_the_policy_and_a_later_looser_policy_is_refused(root, tmp_path):
-    target = release("policies/tiny", root / "out", tmp_path / "releases", root=root,
-                     policy_file=root / "policy.yaml")
-    record = json.loads((target / "release.json").read_text())["policy"]
-    assert record["sha256"] == load_policy(root / "policy.yaml").sha256
+def test_release_records_the_policy_and_a_later_looser_policy_is_refused(project, released,
+                                                                          tmp_path):
+    record = json.loads((released / "release.json").read_text())["policy"]
+    assert record["sha256"] == load_policy(project / "policy.yaml").sha256
     assert "REQ-G2" in record["pinned"]["requirements"]
-    # The release's evidence beside it, so the folder serves as --baseline.
-    for name in ("results.json", "evidence.json"):
-        shutil.copy2(root / "out" / name, target / name)
+    again = rerun_as(project, tmp_path / "again", "gate-e2e-again")
     # No --policy: the release's own policy is the bar, and the candidate meets it.
-    again = run_gate(root / "out", root=root, baseline_dir=target)
-    assert again.policy.sha256 == record["sha256"] and not again.shortfalls
+    same = run_gate(again, root=again.parent, baseline_dir=released)
+    assert same.policy.sha256 == record["sha256"] and not same.shortfalls, same.shortfalls
     # A looser policy (a requirement dropped, alpha raised, a margin widened) is refused.
-    write_policy(root, "loose.yaml", required=["REQ-G1"], comparisons={
+    write_policy(again.parent, "loose.yaml", required=["REQ-G1"], comparisons={
         "alpha": 0.1, "runs": [{"suite": "paper-*", "margin": 0.5, "min_episodes": 40}]})
-    loose = gate(root, policy="loose.yaml", baseline_dir=target)
+    loose = gate(again.parent, policy="loose.yaml", baseline_dir=released)
     said = "\n".join(loose.shortfalls)
     assert not loose.passed
     assert "policy: requirement REQ-G2 is no longer required" in said
@@ -210,24 +207,22 @@ def test_release_records_the_policy_and_a_later_looser_policy_is_refused(root, t
     assert "policy: comparison of edge-cases dropped" in said
 
 
-def test_relaxed_pinned_requirements_are_looser_than_the_releases(root, tmp_path):
-    target = release("policies/tiny", root / "out", tmp_path / "releases", root=root,
-                     policy_file=root / "policy.yaml")
-    for name in ("results.json", "evidence.json"):
-        shutil.copy2(root / "out" / name, target / name)
+def test_relaxed_pinned_requirements_are_looser_than_the_releases(project, released,
+                                                                  tmp_path):
+    again = rerun_as(project, tmp_path / "again", "gate-e2e-again")
     relaxed = copy.deepcopy(REQUIREMENTS)
-    relaxed["requirements"][1]["criteria"][0]["min_lower"] = 1.0e-9
-    (root / "requirements.yaml").write_text(yaml.safe_dump(relaxed))
-    write_policy(root, "relaxed.yaml")
-    said = "\n".join(gate(root, policy="relaxed.yaml", baseline_dir=target).shortfalls)
-    assert "policy: requirements: REQ-G2.1 min_lower 1e-09 is looser than 0.5" in said
+    relaxed["requirements"][1]["criteria"][0]["min_lower"] = 0.05
+    (again.parent / "requirements.yaml").write_text(yaml.safe_dump(relaxed))
+    write_policy(again.parent, "relaxed.yaml")
+    said = "\n".join(gate(again.parent, policy="relaxed.yaml", baseline_dir=released).shortfalls)
+    assert "policy: requirements: REQ-G2.1 min_lower 0.05 is looser than 0.5" in said
 
 
 def test_a_failed_release_names_the_shortfall(root, mlp_policy, tmp_path):
     rerun(root, mlp_policy, quick=True, out="quick")
     with pytest.raises(CheckFailed, match="short of the release policy: evidence: a --quick"):
         release("policies/tiny", root / "quick", tmp_path / "releases", root=root,
-                policy_file=root / "policy.yaml")
+                policy_file=root / "policy.yaml", first_release=True)
 
 
 def test_the_shipped_policy_loads_and_holds_the_shipped_requirements():

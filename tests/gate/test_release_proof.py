@@ -84,7 +84,8 @@ def test_a_policy_swapped_between_gate_and_copy_is_not_released(evidence, monkey
     monkeypatch.setattr(release_module, "run_gate", gate_then_swap)
     out = evidence.parent / "releases"
     with pytest.raises(CheckFailed, match="changed after the gate: nothing released"):
-        release("policies/tiny", evidence, out, root=evidence.parent, first_release=True)
+        release("policies/tiny", evidence, out, root=evidence.parent, first_release=True,
+                policy_file=evidence.parent / "policy.yaml")
     assert not out.exists() or not any(out.iterdir())
 
 
@@ -97,7 +98,8 @@ def test_hidden_files_and_symlinks_in_the_policy_folder_are_refused(evidence, ki
         (policy / "extra").symlink_to("/etc/hostname")
     with pytest.raises(InputError, match="hidden file" if kind == "hidden" else "symlink"):
         release("policies/tiny", evidence, evidence.parent / "releases",
-                root=evidence.parent, first_release=True)
+                root=evidence.parent, first_release=True,
+                policy_file=evidence.parent / "policy.yaml")
 
 
 def test_release_cli_requires_a_baseline_choice(evidence, run_cli):
@@ -106,7 +108,7 @@ def test_release_cli_requires_a_baseline_choice(evidence, run_cli):
     assert bad.code == 2 and "--first-release" in bad.err
     ok = run_cli("release", "policies/tiny", "--evidence", str(evidence), "--root",
                  str(evidence.parent), "--out", str(evidence.parent / "releases"),
-                 "--first-release")
+                 "--first-release", "--policy", str(evidence.parent / "policy.yaml"))
     assert ok.code == 0, ok.err
 
 
