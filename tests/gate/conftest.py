@@ -45,6 +45,8 @@ def _row(row_id: str, guideword: str, req_id: str) -> dict:
 
 
 FFA = {"system": "gate tests",
+       "assumptions": [{"id": "A-SENSING", "text": "The obstacle sensors read the four "
+                        "neighbouring cells correctly."}],
        "hazards": [{"id": "H-T", "name": "crash", "severity": "catastrophic"}],
        "functions": [{"id": "F-T", "name": "Move", "allocated_to": "recommender",
                       "deviations": [

@@ -36,7 +36,7 @@ def test_a_swapped_onnx_file_is_stale_and_re_run(tmp_path: Path, mlp_policy: Pat
     export_onnx(mlp_policy, root / "deploy" / "tiny.onnx")
     run_campaign(config, out=root / "out")
     export_onnx(lstm_policy, root / "deploy" / "tiny.onnx")  # another model, same name
-    result = run_gate(root / "out", root=root)
+    result = run_gate(root / "out", root=root, policy=root / "policy.yaml")
     assert not result.passed
     assert any("deploy/tiny.onnx" in s and "changed" in s for s in result.stale), result.stale
     assert run_campaign(config, out=root / "out").n_units_run > 0
@@ -53,9 +53,9 @@ def test_a_changed_plugin_helper_module_is_stale_and_re_run(
     root = tmp_path / "project"
     config = write_project(root, mlp_policy, navigators=[{"name": "myplug.nav:Nav"}])
     run_campaign(config, out=root / "out")
-    assert run_gate(root / "out", root=root).passed
+    assert run_gate(root / "out", root=root, policy=root / "policy.yaml").passed
     (pkg / "helper.py").write_text('LABEL = "my-plugin"  # changed\n')
-    result = run_gate(root / "out", root=root)
+    result = run_gate(root / "out", root=root, policy=root / "policy.yaml")
     assert any(s.startswith("input plugin:myplug.nav:Nav: its module tree changed")
                for s in result.stale), result.stale
     assert run_campaign(config, out=root / "out").n_units_run > 0
