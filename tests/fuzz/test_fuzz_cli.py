@@ -44,7 +44,9 @@ def _tree(root: Path) -> set[str]:
 def _workdir() -> Path:
     """A fresh working directory per example, holding the inputs the strategies name."""
     cwd = Path(tempfile.mkdtemp(prefix="assure-fuzz-"))
-    (cwd / "tiny.json").write_text(json.dumps({"layouts": [GOOD_LAYOUT] * 3}))
+    # Three distinct layouts (a suite whose layouts repeat is refused: one trial counted twice).
+    tiny = [{**GOOD_LAYOUT, "goal": [7, y]} for y in (7, 6, 5)]
+    (cwd / "tiny.json").write_text(json.dumps({"layouts": tiny}))
     (cwd / "bad.json").write_text('{"layouts": [{"size": [8, 8]}]}')
     (cwd / "spec.yaml").write_text(yaml.safe_dump(BASE_SUITE_SPEC))
     (cwd / "c.yaml").write_text(yaml.safe_dump(base_campaign()))
