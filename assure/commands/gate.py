@@ -24,6 +24,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     g.add_argument("--baseline", default=None, metavar="RELEASE",
                    help="the release the candidate would replace (a folder assure release "
                    "made); its candidate is the one release.json names")
+    g.add_argument("--policy", default=None, metavar="FILE",
+                   help="release policy to hold the candidate to (default: the one recorded "
+                   "in the --baseline release, else scenarios/release-policy.yaml)")
     g.add_argument("--junit", default=None, metavar="FILE",
                    help="write JUnit XML to this file (never one of the evidence's files)")
     g.add_argument("--root", default=".", help="project root the evidence inputs resolve from")
@@ -39,6 +42,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="the release this one replaces (required once --out holds a release)")
     r.add_argument("--first-release", action="store_true",
                    help="say this is the first release (--out holds none), so no baseline")
+    r.add_argument("--policy", default=None, metavar="FILE",
+                   help="release policy (default: as for assure gate)")
     r.add_argument("--out", default="releases", help="release root (default releases/)")
     r.add_argument("--root", default=".", help="project root the evidence inputs resolve from")
     _proof_arguments(r)
@@ -68,29 +73,41 @@ def recheck_options(args: argparse.Namespace) -> RecheckOptions:
     return RecheckOptions(n_units=args.recheck, seconds=args.recheck_seconds)
 
 
-def evidence_inputs(evidence: str, baseline: str | None) -> list[Path]:
-    """What the gate reads: the evidence's files and the baseline release folder (no
-    output may be one of them, or lie inside the release)."""
+def evidence_inputs(evidence: str, baseline: str | None, policy: str | None = None
+                    ) -> list[Path]:
+    """What the gate reads: the evidence's files, the release policy file and the baseline
+    release folder (no output may be one of them, or lie inside the release)."""
     return [*(Path(evidence) / n for n in ("evidence.json", "results.json")),
-            *([Path(baseline)] if baseline else [])]
+            *([Path(baseline)] if baseline else []), *([Path(policy)] if policy else [])]
 
 
 def run_gate_command(args: argparse.Namespace) -> int:
     # Before any work (never a late traceback), and never over the evidence it judges.
-    check_file_target(args.junit, "--junit", inputs=evidence_inputs(args.evidence,
-                                                                    args.baseline))
+    check_file_target(args.junit, "--junit", inputs=evidence_inputs(
+        args.evidence, args.baseline, args.policy))
     result = run_gate(args.evidence, args.candidate, args.baseline, root=args.root,
                       recheck=recheck_options(args), trusted_key=args.trusted_key,
-                      ledger=args.ledger)
+                      ledger=args.ledger, policy=args.policy)
     if args.junit:
         write_junit(args.junit, result.case, [gate_suite(result)])
     print(f"candidate {result.candidate}")
+    if result.policy is not None:
+        print(f"policy       {result.policy.where} (sha256 {result.policy.sha256[:12]})")
     if args.ledger:
         print(f"attempt      {result.attempt} of this release line in {args.ledger} (levels "
               f"divided by {result.attempt}, Bonferroni)")
+    required = set(result.policy.spec.required) if result.policy else set()
     for req in result.case.requirements:
-        flag = "required" if req.required else "informational"
+        flag = "required" if req.required or req.id in required else "informational"
         print(f"{req.verdict:<12} {req.id} ({flag})")
+    for line in result.shortfalls:
+        print(f"short        {line}")
+    for control in result.controls:
+        print(f"control      {control.sentence()}")
+        met = control.met_criteria()
+        if met:
+            print(f"control      {control.name} meets {', '.join(met)}: those criteria "
+                  "cannot tell it from the candidate")
     for line in result.forged:
         print(f"forged       {line}")
     for line in result.stale:
@@ -104,15 +121,18 @@ def run_gate_command(args: argparse.Namespace) -> int:
         for line in (verdict.unmatched + [r.sentence() for r in verdict.regressions]
                      + verdict.missing_layout_runs):
             print(f"regression   {line}")
+    print(f"verdict      {result.verdict}")
     print(f"gate: {'PASS' if result.passed else 'FAIL'}")
     return result.exit_code
 
 
 def run_release(args: argparse.Namespace) -> int:
     check_dir_target(args.out, "--out", inputs=[args.candidate.partition("@")[0],
-                                                *evidence_inputs(args.evidence, args.baseline)])
+                                                *evidence_inputs(args.evidence, args.baseline,
+                                                                 args.policy)])
     target = release(args.candidate, args.evidence, args.out, root=args.root,
                      baseline_dir=args.baseline, first_release=args.first_release,
-                     recheck=recheck_options(args), trusted_key=args.trusted_key)
+                     recheck=recheck_options(args), trusted_key=args.trusted_key,
+                     policy_file=args.policy)
     print(f"released {args.candidate} to {target}")
     return 0

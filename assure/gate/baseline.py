@@ -1,8 +1,9 @@
 """Candidate against a released baseline: runs matched by (suite, shield, fault).
 
-Which runs are compared, and at what margin, comes from the candidate campaign's
-``comparisons`` (its config): each paper configuration and the edge-case suite by a
-non-inferiority bound (assure.gate.noninferiority), regression suites layout by layout
+Which runs are compared, on which metrics and at what margin, comes from the release
+policy's ``comparisons`` (assure.gate.policy): each paper configuration and the edge-case
+suite by a non-inferiority bound (assure.gate.noninferiority) on success, on episodes
+without a fallback takeover and on efficient successes, regression suites layout by layout
 (assure.gate.layout_regressions). A run is compared only with one flown under the same
 conditions (step limit, move mode, random-stream derivation, fault, shield and its options:
 assure.results.conditions); across conditions the comparison is refused, naming the
@@ -47,11 +48,13 @@ class BaselineVerdict:
 
 def compare_with_baseline(
     results: CampaignResults, candidate: Candidate, base: CampaignResults,
-    base_candidate: Candidate, alpha_divisor: int = 1,
+    base_candidate: Candidate, spec: dict[str, Any] | None = None, alpha_divisor: int = 1,
 ) -> BaselineVerdict:
-    """``alpha_divisor``: the release ledger's attempt number (assure.gate.ledger): the
-    family's alpha is divided by it (Bonferroni over the attempts)."""
-    spec = results.comparisons or {}
+    """``spec``: the comparisons (the release policy's); None: the candidate's recorded ones
+    (the report's release diff, which shows and does not gate). ``alpha_divisor``: the
+    release ledger's attempt number (assure.gate.ledger): the family's alpha is divided by it
+    (Bonferroni over the attempts)."""
+    spec = (results.comparisons or {}) if spec is None else spec
     alpha = float(spec.get("alpha", 0.05)) / alpha_divisor
     mine = deployed_runs(results, candidate)
     theirs = deployed_runs(base, base_candidate)
@@ -71,7 +74,10 @@ def compare_with_baseline(
                 continue
             regressions += layout_regressions(_episodes(other), _episodes(run))
             continue
-        pairs.append(_pair(key, other, run, rule))
+        for metric in rule.get("metrics") or ["success"]:
+            pair = _pair(key, other, run, rule, metric)
+            if pair is not None:
+                pairs.append(pair)
     return BaselineVerdict(compare_runs(pairs, alpha), regressions, missing, unmatched)
 
 
@@ -102,16 +108,49 @@ def _unmatched(key: RunKey, mine: RunRecord | None, base: RunRecord) -> str:
     return ""
 
 
-def _pair(key: RunKey, mine: RunRecord | None, base: RunRecord, rule: dict) -> RunPair:
+def _pair(key: RunKey, mine: RunRecord | None, base: RunRecord, rule: dict,
+          metric: str = "success") -> RunPair | None:
+    """One run's comparison on one metric (success keeps the run's own key); None when the
+    baseline's run does not record what the metric reads (a release of an older format)."""
+    theirs = episode_events(base, metric)
+    if theirs is None:
+        return None
+    ours = None if mine is None else episode_events(mine, metric)
     paired = mine is not None and mine.pairing_key == base.pairing_key and bool(
         base.layout_source) and len(mine.outcomes) == len(base.outcomes)
-    return RunPair(key, None if mine is None else _wins(mine), _wins(base), paired=paired,
+    name = key if metric == "success" else (*key, METRICS[metric])
+    return RunPair(name, ours, theirs, paired=paired and ours is not None,
                    margin=float(rule.get("margin", 0.01)),
                    min_episodes=int(rule.get("min_episodes", 100)))
 
 
-def _wins(run: RunRecord) -> list[bool]:
-    return [o == Outcome.SUCCESS for o in run.outcomes]
+METRICS = {"success": "success", "no-takeover": "no fallback takeover",
+           "efficient": "success within 1.5x the shortest path"}
+"""What each compared metric counts per episode (the key part that names it)."""
+EFFICIENT = 1.5
+"""A success counts as efficient when its path is at most this times the shortest one."""
+
+
+def episode_events(run: RunRecord, metric: str) -> list[bool] | None:
+    """Per episode, whether the metric's event happened (None: the run does not record it).
+
+    ``success``: reached the anomaly; ``no-takeover``: the runtime-assurance fallback never
+    took over (the navigator's own episode); ``efficient``: reached it on a path at most
+    1.5 times the shortest (the per-episode side of SPL).
+    """
+    wins = [o == Outcome.SUCCESS for o in run.outcomes]
+    if metric == "success":
+        return wins
+    if metric == "no-takeover":
+        takeovers = run.stats.get("episode_takeovers")
+        if takeovers is None:  # without the rta part nothing takes over
+            return None if "rta" in run.shield.split("+") else [True] * len(wins)
+        return [t == 0 for t in takeovers]
+    optimal = run.stats.get("episode_optimal")
+    if optimal is None or len(optimal) != len(wins):
+        return None
+    return [w and 0 <= best and steps <= EFFICIENT * best
+            for w, steps, best in zip(wins, run.lengths, optimal, strict=True)]
 
 
 def _episodes(run: RunRecord) -> list[tuple[str, bool]]:

@@ -27,6 +27,11 @@ purpose: every episode's random draws now derive from (campaign seed, the run's 
 fault, episode index), so every sampled outcome changed; runs record their ``conditions``;
 the shipped requirements pin the deployed conditions (1000 steps, sampled moves), so the
 fixture flies at the 1000-step limit (it flew at 300) and the requirements' hash changed.
+The release policy (issue 23) added, on purpose: per-run ``moves``, ``takeover_episodes``
+and per-episode ``episode_optimal`` (and ``episode_takeovers`` behind rta), zero fallback
+counts behind shields without rta and the comparisons' ``metrics``; REQ-002 required and
+selecting by run kind (items now for every unshielded paper run, all no-evidence here),
+REQ-017, and their FFA links (so the requirements and FFA hashes).
 """
 
 import json

@@ -25,16 +25,17 @@ def _confidences(result) -> set[float]:
 
 def test_the_second_attempt_is_judged_at_half_the_level(evidence, tmp_path):
     ledger = tmp_path / "releases"
-    first = run_gate(evidence, ledger=ledger, root=evidence.parent)
+    policy = evidence.parent / "policy.yaml"  # the test project's release policy
+    first = run_gate(evidence, ledger=ledger, root=evidence.parent, policy=policy)
     assert first.attempt == 1 and _confidences(first) == {0.95}
-    again = run_gate(evidence, ledger=ledger, root=evidence.parent)  # the same: not a new one
+    again = run_gate(evidence, ledger=ledger, root=evidence.parent, policy=policy)  # the same: not a new one
     assert again.attempt == 1
     other = tmp_path / "other"  # a re-roll: other results for the same candidate
     shutil.copytree(evidence, other)
     data = json.loads((other / "evidence.json").read_text())
     data["results_sha256"] = "0" * 64
     (other / "evidence.json").write_text(json.dumps(data))
-    second = run_gate(other, ledger=ledger, root=evidence.parent)
+    second = run_gate(other, ledger=ledger, root=evidence.parent, policy=policy)
     assert second.attempt == 2 and _confidences(second) == {0.975}
     entries = read_entries(ledger)
     assert [e["attempt"] for e in entries] == [1, 1, 2] and entries[2]["level"] == 0.025
