@@ -9,6 +9,7 @@ from assure.campaign.plan import PreparedSuite, navigator_fields
 from assure.campaign.suites import evaluated_layouts
 from assure.fileio import input_name
 from assure.navigators.registry import BASELINES, navigator_source
+from assure.results.distinctness import DEVELOPMENT_KEY
 from assure.world.suite import load_suite
 
 
@@ -65,10 +66,6 @@ def distinctness(ctx: CampaignContext, suites: list[PreparedSuite]) -> Found:
                ctx.cached("distinctness", [_sha(spec), *tested], lambda s=spec: one(s))
                for spec in specs}
     return Found({**reports, **(streams or {})}, notes)
-
-
-DEVELOPMENT_KEY = "development-stream"
-"""Key of the distinctness report of the development stream against the release stream."""
 
 
 def _streams_apart(ctx: CampaignContext, thresholds: Any) -> dict[str, Any] | None:

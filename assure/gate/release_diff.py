@@ -10,10 +10,8 @@ side by side from the two evidence folders.
 
 from __future__ import annotations
 
-import fnmatch
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
 
 from assure.errors import InputError
 from assure.gate.baseline import BaselineVerdict, compare_with_baseline, deployed_runs
@@ -23,6 +21,7 @@ from assure.gate.noninferiority import Comparison
 from assure.gate.recheck import RecheckOptions
 from assure.inputs import read_json
 from assure.results.candidate import Candidate
+from assure.results.comparisons import ComparisonsSection
 from assure.results.records import RunRecord
 
 
@@ -157,7 +156,7 @@ def _candidate_diff(now: EvidenceFolder, then: EvidenceFolder, cand: Candidate,
     base = Candidate.parse(base_name)
     mine, theirs = deployed_runs(now.results, cand), deployed_runs(then.results, base)
     by_key = {c.key: c for c in verdict.comparisons}
-    rules = (now.results.comparisons or {}).get("runs") or []
+    rules = now.results.comparisons_section()
     runs = [RunChange(k, Rates.of(theirs.get(k)), Rates.of(mine.get(k)), by_key.get(k),
                       _per_layout(rules, k[0]))
             for k in sorted(set(mine) | set(theirs))]
@@ -168,11 +167,11 @@ def _candidate_diff(now: EvidenceFolder, then: EvidenceFolder, cand: Candidate,
                          notes)
 
 
-def _per_layout(rules: list[dict[str, Any]], suite: str) -> bool:
+def _per_layout(rules: ComparisonsSection | None, suite: str) -> bool:
     """Whether the first rule matching ``suite`` compares it layout by layout (as the gate
     picks its rule), only to label the row: the gate's own verdicts are shown as they are."""
-    rule = next((r for r in rules if fnmatch.fnmatchcase(suite, str(r.get("suite")))), None)
-    return bool(rule and rule.get("per_layout"))
+    rule = rules.rule(suite) if rules else None
+    return bool(rule and rule.per_layout)
 
 
 def _released_candidate(then: EvidenceFolder, cand: Candidate) -> str | None:
@@ -229,13 +228,12 @@ def _requirements(now: EvidenceFolder, then: EvidenceFolder, name: str,
 
 def _counterexamples(folder: EvidenceFolder) -> set[str]:
     """Counterexample labels (id and navigator), so one found again is the same one."""
-    fals = folder.results.falsification or {}
+    fals = folder.results.falsification_section()
     out = set()
-    for lay in fals.get("counterexamples") or []:
-        if isinstance(lay, dict):
-            nav = next((t.split("=", 1)[1] for t in lay.get("tags") or []
-                        if str(t).startswith("navigator=")), "?")
-            out.add(f"{lay.get('id', '?')} ({nav})")
+    for lay in fals.counterexamples if fals else ():
+        nav = next((t.split("=", 1)[1] for t in lay.get("tags") or []
+                    if str(t).startswith("navigator=")), "?")
+        out.add(f"{lay.get('id', '?')} ({nav})")
     return out
 
 

@@ -8,6 +8,7 @@ from typing import Any
 from assure.report.drawings import layout_svg
 from assure.report.plots import coverage_heatmap
 from assure.results.coverage import CoverageSection
+from assure.results.falsification import FalsificationSection
 
 
 def coverage_view(cov: CoverageSection | None) -> dict[str, Any] | None:
@@ -24,13 +25,14 @@ def coverage_view(cov: CoverageSection | None) -> dict[str, Any] | None:
             "uncovered": uncovered, "svg": coverage_heatmap(counts)}
 
 
-def counterexample_cards(fals: dict[str, Any] | None, limit: int = 24) -> list[dict[str, Any]]:
-    """A card (drawing, id, tags) per counterexample layout dict."""
-    if not isinstance(fals, dict):
+def counterexample_cards(fals: FalsificationSection | None, limit: int = 24
+                         ) -> list[dict[str, Any]]:
+    """A card (drawing, id, tags) per counterexample layout."""
+    if fals is None:
         return []
     cards = []
-    for i, lay in enumerate((fals.get("counterexamples") or [])[:limit]):
-        if not isinstance(lay, dict) or not {"size", "start", "goal"} <= set(lay):
+    for i, lay in enumerate(fals.counterexamples[:limit]):
+        if not {"size", "start", "goal"} <= set(lay):
             continue
         try:
             svg = layout_svg(lay)

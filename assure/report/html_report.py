@@ -18,6 +18,9 @@ from assure.report.fault_plots import faults_section
 from assure.report.safety_view import anchor, ffa_view, requirement_rows, trace_matrix
 from assure.report.svg import reset_ids
 from assure.results.coverage import CoverageSection
+from assure.results.distinctness import DistinctnessSection
+from assure.results.falsification import FalsificationSection
+from assure.results.training import TrainingSection
 from assure.safety.criteria import run_key
 from assure.safety.evidence import CampaignEvidence, EvidenceSet
 from assure.safety.ffa import Ffa
@@ -50,6 +53,7 @@ def build_context(
     graph = build_trace_graph(ffa, requirements, evidence, root)
     rows = requirement_rows(requirements, evidence)
     commands = _commands(results)
+    falsification = FalsificationSection.of(results)
     return {
         "title": "assure safety report",
         "generated": datetime.now(UTC).isoformat(timespec="seconds"),
@@ -73,10 +77,10 @@ def build_context(
         "shield": {"columns": tables.SHIELD_KEYS, "rows": tables.shield_rows(results),
                    "controls": tables.control_rows(results)},
         "faults": faults_section(results),
-        "coverage": coverage_view.coverage_view(_coverage(results.get("coverage"))),
-        "counterexamples": coverage_view.counterexample_cards(results.get("falsification")),
-        "falsification": results.get("falsification"),
-        "distinctness": _distinctness(results.get("distinctness")),
+        "coverage": coverage_view.coverage_view(CoverageSection.of(results)),
+        "counterexamples": coverage_view.counterexample_cards(falsification),
+        "falsification": falsification is not None,
+        "distinctness": _distinctness(DistinctnessSection.of(results)),
         "ffa": ffa_view(ffa),
         "matrix": trace_matrix(ffa, requirements, rows),
         "argument": argument_svg(graph),
@@ -88,7 +92,7 @@ def build_context(
 
 def _candidate_row(case: EvidenceSet, ffa: Ffa) -> dict[str, Any]:
     required = [r for r in case.requirements if r.required]
-    return {"name": case.candidate["name"], "verdict": case.verdict,
+    return {"name": (case.candidate or {}).get("name"), "verdict": case.verdict,
             "claim": claim_sentence(case, ffa),
             "requirements": [(r.id, r.verdict) for r in required]}
 
@@ -128,26 +132,17 @@ def _suite_order(suite: str) -> tuple:
 
 
 def _training(results: dict[str, Any]) -> list[dict[str, Any]]:
-    out = []
-    for entry in results.get("training") or []:
-        if not isinstance(entry, dict):
-            continue
-        log = entry.get("log") or []
-        out.append({"policy": str(entry.get("policy", "?")), "n_rows": len(log),
-                    "svg": plots.training_curves(str(entry.get("policy", "?")), log),
-                    "manifest": tables.generic_table(entry.get("manifest") or {})})
-    return out
+    return [{"policy": rec.policy, "n_rows": len(rec.log),
+             "svg": plots.training_curves(rec.policy, list(rec.log)),
+             "manifest": tables.generic_table(rec.manifest)}
+            for rec in TrainingSection.of(results).records]
 
 
-def _coverage(section: Any) -> CoverageSection | None:
-    return None if section is None else CoverageSection.from_dict(section)
-
-
-def _distinctness(section: dict[str, Any] | None) -> list[dict[str, Any]]:
-    """One view per training set checked (the section is ``{training set: report}``)."""
-    reports = section or {}
-    return [{"name": name, "passed": rep.get("passed", rep.get("verdict")),
-             "table": tables.generic_table(rep)} for name, rep in sorted(reports.items())]
+def _distinctness(section: DistinctnessSection | None) -> list[dict[str, Any]]:
+    """One view per training set checked (and the development stream's, on release)."""
+    reports = section.reports if section else {}
+    return [{"name": name, "passed": rep.passed, "table": tables.generic_table(rep.to_dict())}
+            for name, rep in sorted(reports.items())]
 
 
 def _commands(results: dict[str, Any]) -> dict[str, str]:

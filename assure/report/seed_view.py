@@ -12,6 +12,7 @@ from typing import Any
 
 from assure.data import paper_tables
 from assure.report.tables import paper_config
+from assure.results.training import TrainingRecord, TrainingSection
 from assure.safety.criteria import run_key
 from assure.training.spread import column_spread, rank_key, spread
 
@@ -19,27 +20,22 @@ from assure.training.spread import column_spread, rank_key, spread
 def seed_spreads(results: dict[str, Any]) -> list[dict[str, Any]]:
     """One table per shipped policy that has other seeds in the campaign."""
     out = []
-    for entry in _entries(results):
-        if entry.get("seeds"):
+    for entry in TrainingSection.of(results).records:
+        if entry.seeds:
             view = _spread(results, entry)
             if view is not None:
                 out.append(view)
     return out
 
 
-def _entries(results: dict[str, Any]) -> list[dict[str, Any]]:
-    return [t for t in results.get("training") or [] if isinstance(t, dict)]
-
-
 def _paper_runs(results: dict[str, Any], navigator: str) -> dict[str, dict[str, Any]]:
-    return {paper_config(r): r for r in results.get("runs") or []
-            if paper_config(r) is not None and run_key(r, "navigator") == navigator
+    return {config: r for r in results.get("runs") or []
+            if (config := paper_config(r)) is not None and run_key(r, "navigator") == navigator
             and run_key(r, "shield") == "off" and run_key(r, "fault") == "none"}
 
 
-def _spread(results: dict[str, Any], entry: dict[str, Any]) -> dict[str, Any] | None:
-    folders = [(entry["policy"], entry.get("seed"))] + [
-        (s["policy"], s.get("seed")) for s in entry["seeds"]]
+def _spread(results: dict[str, Any], entry: TrainingRecord) -> dict[str, Any] | None:
+    folders = [(entry.policy, entry.seed)] + [(s.policy, s.seed) for s in entry.seeds or ()]
     runs = {name: _paper_runs(results, name) for name, _ in folders}
     configs = [c for c in paper_tables()["configurations"] if all(c in r for r in runs.values())]
     if not configs:
@@ -48,15 +44,15 @@ def _spread(results: dict[str, Any], entry: dict[str, Any]) -> dict[str, Any] | 
     coll = {n: [int(runs[n][c]["collisions"]) for c in configs] for n, _ in folders}
     floor = _paper_best(configs)
     best = max(succ, key=lambda n: rank_key(succ[n], coll[n], floor))
-    stats = {"successes": column_spread(list(succ.values())),
+    stats: dict[str, Any] = {"successes": column_spread(list(succ.values())),
              "collisions": spread([sum(v) for v in coll.values()])}
     return {
-        "policy": entry["policy"], "configs": configs, "floor": floor,
+        "policy": entry.policy, "configs": configs, "floor": floor,
         "episodes": sorted({int(runs[n][c]["episodes"]) for n, _ in folders for c in configs}),
         "seeds": [{"policy": n, "seed": s, "successes": succ[n], "collisions": sum(coll[n]),
-                   "shipped": n == entry["policy"], "best": n == best} for n, s in folders],
+                   "shipped": n == entry.policy, "best": n == best} for n, s in folders],
         "rows": [_stat_row(stats, k) for k in ("mean", "min", "max")] + [_interval_row(stats)],
-        "shipped_is_best": best == entry["policy"],
+        "shipped_is_best": best == entry.policy,
         "min_meets_floor": all(c["min"] >= f for c, f in zip(stats["successes"], floor,
                                                               strict=True)),
     }

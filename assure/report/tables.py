@@ -6,6 +6,7 @@ from pathlib import PurePath
 from typing import Any
 
 from assure.data import paper_tables
+from assure.results.training import TrainingSection
 from assure.safety.criteria import run_key
 
 
@@ -33,8 +34,7 @@ def nav_label(run: dict[str, Any]) -> str:
 def seed_names(results: dict[str, Any]) -> set[str]:
     """Navigators that are other training seeds of a shipped policy (the training section's
     seed spread shows them; Tables 1 and 2 show the shipped policies)."""
-    return {s["policy"] for t in results.get("training") or [] if isinstance(t, dict)
-            for s in t.get("seeds") or []}
+    return TrainingSection.of(results).seed_names()
 
 
 def paper_comparison(results: dict[str, Any]) -> dict[str, Any]:
@@ -69,7 +69,8 @@ def _rows(paper: dict[str, list], ours: list[dict], configs: list[str], key: str
             for name, vals in paper.items()]
     by_label: dict[str, dict[str, dict]] = {}
     for run in ours:
-        by_label.setdefault(nav_label(run), {})[paper_config(run)] = run
+        if (config := paper_config(run)) is not None:
+            by_label.setdefault(nav_label(run), {})[config] = run
     for label, runs in sorted(by_label.items()):
         cells = [{"text": fmt(runs[c], key) if c in runs else "–", "bold": False} for c in configs]
         rows.append({"label": f"assure: {label}", "source": "assure", "cells": cells})

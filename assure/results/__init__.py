@@ -7,18 +7,30 @@ Below ``safety/`` (which judges these values) and above everything that produces
 
 from assure.results.campaign_results import RESULTS_FORMAT, CampaignResults
 from assure.results.candidate import DEFAULT_SHIELD, Candidate
+from assure.results.comparisons import ComparisonsSection
+from assure.results.coverage import CoverageSection
+from assure.results.distinctness import DistinctnessSection
+from assure.results.equivalence import EquivalenceSection
+from assure.results.falsification import FalsificationSection
 from assure.results.layout_source import LayoutSource, RandomLayouts, SuiteFile
 from assure.results.records import Counts, RunKind, RunRecord
+from assure.results.training import TrainingSection
 
 __all__ = [
     "DEFAULT_SHIELD",
     "RESULTS_FORMAT",
     "CampaignResults",
     "Candidate",
+    "ComparisonsSection",
     "Counts",
+    "CoverageSection",
+    "DistinctnessSection",
+    "EquivalenceSection",
+    "FalsificationSection",
     "LayoutSource",
     "RandomLayouts",
     "RunKind",
     "RunRecord",
     "SuiteFile",
+    "TrainingSection",
 ]

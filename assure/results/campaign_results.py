@@ -8,14 +8,19 @@ since the gate re-derives verdicts from it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from assure.errors import InputError
 from assure.fileio import atomic_write_json
+from assure.results.comparisons import ComparisonsSection
 from assure.results.coverage import CoverageSection
+from assure.results.distinctness import DistinctnessSection
+from assure.results.equivalence import EquivalenceSection
+from assure.results.falsification import FalsificationSection
 from assure.results.records import RunKind, RunRecord
+from assure.results.training import TrainingSection
 
 RESULTS_FORMAT = "assure-results/1"
 """What results.json says it is (docs/results.schema.json); a reader refuses any other."""
@@ -57,9 +62,39 @@ class CampaignResults:
     """The interpreter, platform and dependency versions that made every result
     (assure.environment); the gate refuses evidence from another environment than its own."""
 
+    where: str = field(default="results.json", compare=False)
+    """The file read (named in refusals); not written."""
+
+    # The sections travel as written (results.json's bytes are exactly what the phases
+    # computed); these give each one typed, refusing one that is not this format.
     def coverage_section(self) -> CoverageSection | None:
-        """The coverage section, typed (None when the campaign had no coverage phase)."""
-        return None if self.coverage is None else CoverageSection.from_dict(self.coverage)
+        """The coverage section (None when the campaign had no coverage phase)."""
+        return CoverageSection.of(self._sections(), self.where)
+
+    def distinctness_section(self) -> DistinctnessSection | None:
+        """The distinctness reports (None when no training set or stream was checked)."""
+        return DistinctnessSection.of(self._sections(), self.where)
+
+    def falsification_section(self) -> FalsificationSection | None:
+        """The falsification searches (None when the config asked for none)."""
+        return FalsificationSection.of(self._sections(), self.where)
+
+    def training_section(self) -> TrainingSection:
+        """The training records (none for a campaign of baselines only)."""
+        return TrainingSection.of(self._sections(), self.where)
+
+    def equivalence_section(self) -> EquivalenceSection | None:
+        """The deployment-equivalence evidence (None when no candidate names an artifact)."""
+        return EquivalenceSection.of(self._sections(), self.where)
+
+    def comparisons_section(self) -> ComparisonsSection | None:
+        """The comparisons the config recorded (None in results written without)."""
+        return ComparisonsSection.of(self._sections(), self.where)
+
+    def _sections(self) -> dict[str, Any]:
+        return {"coverage": self.coverage, "distinctness": self.distinctness,
+                "falsification": self.falsification, "training": self.training,
+                "equivalence": self.equivalence, "comparisons": self.comparisons}
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -90,6 +125,8 @@ class CampaignResults:
                 r.kind is not RunKind.FAULT for r in faults):
             raise InputError(f"{where}: a run is filed under the wrong section")
         _one_run_each(runs + faults, where)
+        for section in SECTIONS:  # each refused here, on load, if it is not this format
+            section.of(data, where)
         return cls(str(data["campaign"]), bool(data.get("quick", False)), runs, faults,
                    tuple(data.get("notes") or ()), data.get("coverage"),
                    data.get("distinctness"), data.get("falsification"),
@@ -99,7 +136,7 @@ class CampaignResults:
                    str(data.get("code_fingerprint", "")), data.get("sources"),
                    data.get("comparisons"), data.get("equivalence"), data.get("stream"),
                    data.get("environment") if isinstance(data.get("environment"), dict)
-                   else None)
+                   else None, where)
 
     def save(self, path: str | Path) -> None:
         """Write results.json atomically (a temp file renamed into place)."""
@@ -113,6 +150,11 @@ class CampaignResults:
         # Bounded and depth-checked: the gate and report --baseline read candidates' files.
         data = read_json(path, "results.json (from assure run-campaign)")
         return cls.from_dict(data, str(path))
+
+
+SECTIONS = (CoverageSection, DistinctnessSection, FalsificationSection, TrainingSection,
+            EquivalenceSection, ComparisonsSection)
+"""The typed sections of results.json (assure.results), each under its ``KEY``."""
 
 
 def _check_format(marker: Any, where: str) -> None:

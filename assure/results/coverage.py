@@ -19,11 +19,14 @@ from dataclasses import dataclass
 from typing import Any
 
 from assure.errors import InputError
+from assure.results.fields import Section
 
 
 @dataclass(frozen=True)
-class CoverageSection:
+class CoverageSection(Section):
     """Situation coverage of the campaign's coverage suite."""
+
+    KEY = "coverage"
 
     n_layouts: int
     counts: dict[str, int]

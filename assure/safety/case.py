@@ -11,6 +11,10 @@ from datetime import UTC, datetime
 from typing import Any
 
 from assure.results.candidate import Candidate
+from assure.results.distinctness import DistinctnessSection
+from assure.results.equivalence import EquivalenceSection
+from assure.results.falsification import FalsificationSection
+from assure.results.training import TrainingSection
 from assure.safety.evidence import CampaignEvidence
 from assure.safety.requirements import RequirementSet
 from assure.safety.verdicts import check_requirements
@@ -37,25 +41,23 @@ def judge_candidates(
 
 
 def candidate_view(results: dict[str, Any], candidate: Candidate) -> dict[str, Any]:
-    """The results as one candidate's case: its runs, its falsification, its training set."""
-    fals = results.get("falsification")
-    if isinstance(fals, dict):
-        runs = [r for r in fals.get("runs") or [] if r.get("navigator") == candidate.policy]
-        fals = {**fals, "runs": runs,
-                "counterexamples": [c for r in runs for c in r.get("counterexamples") or []]}
-    distinct = results.get("distinctness")
-    if isinstance(distinct, dict):
-        own = f"{candidate.policy}/"
-        distinct = {k: v for k, v in distinct.items() if k.startswith(own)} or None
+    """The results as one candidate's case: its runs, its falsification, its training set.
+
+    A dict, as the requirements' criteria read it (paths such as ``falsification.runs``);
+    each section is read through its type (assure.results), so a malformed one is refused.
+    """
+    fals = FalsificationSection.of(results)
+    distinct = DistinctnessSection.of(results)
+    equivalence = EquivalenceSection.of(results)
+    own_distinct = distinct.of_policy(candidate.policy) if distinct else None
+    own_equivalence = equivalence.of_candidate(candidate.name) if equivalence else None
     return {
         **results,
         "candidate": candidate.to_dict(),
         "runs": [r for r in results.get("runs") or [] if candidate.owns(r)],
         "faults": [r for r in results.get("faults") or [] if candidate.owns(r)],
-        "falsification": fals,
-        "distinctness": distinct,
-        "training": [t for t in results.get("training") or []
-                     if t.get("policy") == candidate.policy],
-        "equivalence": {k: v for k, v in (results.get("equivalence") or {}).items()
-                        if k == candidate.name} or None,
+        "falsification": fals.of_navigator(candidate.policy).to_dict() if fals else None,
+        "distinctness": own_distinct.to_dict() if own_distinct else None,
+        "training": TrainingSection.of(results).of_policy(candidate.policy).to_dict(),
+        "equivalence": own_equivalence.to_dict() if own_equivalence else None,
     }

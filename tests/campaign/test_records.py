@@ -140,3 +140,95 @@ def test_the_schema_names_exactly_what_the_types_write(results):
     assert set(cov["properties"]) == set(CoverageSection.from_dict(results["coverage"]).to_dict())
     with pytest.raises(jsonschema.ValidationError):
         jsonschema.validate({**results, "extra": 1}, SCHEMA)
+
+
+EQUIVALENCE = {"reference": "policies/p", "artifact": "policies/p.onnx", "seed": 3,
+               "deterministic": False, "tolerance": 1e-5, "episodes": 4,
+               "episodes_matching": 4, "max_prob_diff": 0.0, "max_prob_diff_own_memory": 0.0,
+               "matching_fraction": 1.0, "min_matching": 1.0, "mismatch_min_steps": None,
+               "equivalent": True, "configurations": [{"size": 8, "obstacles": 4}],
+               "reference_manifest_sha256": "a" * 64, "artifact_sha256": "b" * 64,
+               "artifact_source_manifest_sha256": "a" * 64, "source_matches": True}
+TRAINING = [{"policy": "policies/p", "manifest": {"algo": "ppo"}, "seed": 0,
+             "log": [{"steps": 1000, "mean_reward": 0.5}],
+             "seeds": [{"policy": "policies/seeds/p-1", "seed": 1}]},
+            {"policy": "policies/q", "manifest": {}, "seed": None, "log": []}]
+
+
+def _sections(results: dict) -> dict:
+    """The fixture's sections, with a training and an equivalence section besides (the
+    fixture has no policy folder)."""
+    return {**results, "training": TRAINING, "equivalence": {"policies/p@mask": EQUIVALENCE}}
+
+
+def test_every_section_round_trips_through_its_type(results):
+    """Each typed section gives back exactly what results.json holds; the sections travel
+    as written, so results.json's bytes are the phases' own (test_fixture.py)."""
+    from assure.results.campaign_results import SECTIONS
+
+    data = _sections(results)
+    typed = CampaignResults.from_dict(data)
+    for section in SECTIONS:
+        found = section.of(data)
+        assert found is not None and found.to_dict() == data[section.KEY], section.KEY
+    fals = typed.falsification_section()
+    assert fals is not None and fals.runs[0].navigator == "heuristic" and fals.complete
+    assert typed.training_section().seed_names() == {"policies/seeds/p-1"}
+    distinct = typed.distinctness_section()
+    assert distinct is not None and distinct.reports["development-stream"].configurations
+    comparisons = typed.comparisons_section()
+    assert comparisons is not None and comparisons.rule("paper-12-10").min_episodes == 2000
+    assert comparisons.rule("counterexamples-x").per_layout
+
+
+@pytest.mark.parametrize(("key", "edit", "message"), [
+    ("falsification", lambda s: {**s, "runs": [{**s["runs"][0], "episodes": -1}]},
+     "falsification run field 'episodes' = -1: must be a count"),
+    ("falsification", lambda s: {k: v for k, v in s.items() if k != "complete"},
+     "falsification lacks field 'complete'"),
+    ("distinctness", lambda s: {**s, "training_set.json": {**s["training_set.json"],
+                                                           "passed": "yes"}},
+     "distinctness report 'training_set.json' field 'passed' = 'yes': must be true or false"),
+    ("comparisons", lambda s: {**s, "runs": [{**s["runs"][0], "metrics": "success"}]},
+     "comparisons run field 'metrics' = 'success': must be a list of text"),
+    ("training", lambda s: [{**s[0], "log": {"steps": 1}}],
+     "training record field 'log' = {'steps': 1}: must be a list of objects"),
+    ("training", lambda s: {"policy": "p"}, "training must be a list of records"),
+    ("equivalence", lambda s: {"c": {**s["policies/p@mask"], "equivalent": 1}},
+     "equivalence 'c' field 'equivalent' = 1: must be true or false"),
+])
+def test_a_malformed_section_is_refused_on_load_in_one_line(results, tmp_path, key, edit,
+                                                             message):
+    data = _sections(results)
+    path = tmp_path / "results.json"
+    path.write_text(json.dumps({**data, key: edit(data[key])}))
+    with pytest.raises(InputError) as caught:
+        CampaignResults.load(path)
+    text = str(caught.value)
+    assert text.startswith(f"{path}: ") and message in text and "\n" not in text
+    assert text.endswith("re-run the campaign")
+
+
+def test_the_schema_names_exactly_what_the_section_types_write(results):
+    """The closed sections of docs/results.schema.json list exactly the fields their types
+    write; the schema accepts what the types accept."""
+    from assure.results.campaign_results import SECTIONS
+
+    data = _sections(results)
+    jsonschema.validate(data, SCHEMA)
+    typed = {s.KEY: s.of(data) for s in SECTIONS}
+    props = SCHEMA["properties"]
+    fals = props["falsification"]
+    assert set(fals["properties"]) == set(typed["falsification"].to_dict())
+    assert set(fals["properties"]["runs"]["items"]["properties"]) == set(
+        typed["falsification"].runs[0].to_dict())
+    comp = props["comparisons"]
+    assert set(comp["properties"]["runs"]["items"]["properties"]) == set(
+        typed["comparisons"].runs[0].to_dict())
+    record = props["training"]["items"]
+    assert set(record["properties"]) == set(typed["training"].records[0].to_dict())
+    equivalence = props["equivalence"]["additionalProperties"]
+    assert set(equivalence["properties"]) == set(EQUIVALENCE)
+    for key in ("falsification", "comparisons", "training", "equivalence"):
+        with pytest.raises(jsonschema.ValidationError):
+            jsonschema.validate({**data, key: {"extra": 1}}, SCHEMA)

@@ -78,7 +78,8 @@ def real_results() -> dict:
     return {"format": RESULTS_FORMAT, "campaign": "report-test", "runs": runs,
             "distinctness": None, "coverage": {"counts": {
                 "family = maze": 3, "family = spiral": 0, "density in [0, 0.2)": 5}},
-            "falsification": {"counterexamples": gallery}, "training": [], "faults": [],
+            "falsification": {"runs": [], "counterexamples": gallery, "complete": True},
+            "training": [], "faults": [],
             "inputs": {"scenarios/campaign.yaml": "0" * 64}, "code_version": "test"}
 
 
