@@ -8,6 +8,7 @@ from assure.campaign.context import CampaignContext, Found
 from assure.campaign.plan import PreparedSuite, navigator_fields
 from assure.campaign.suites import evaluated_layouts
 from assure.fileio import input_name
+from assure.navigators.manifest import is_policy_folder
 from assure.navigators.registry import BASELINES, navigator_source
 from assure.results.distinctness import DEVELOPMENT_KEY
 from assure.world.suite import load_suite
@@ -39,7 +40,7 @@ def distinctness(ctx: CampaignContext, suites: list[PreparedSuite]) -> Found:
     root, names = ctx.root, training_specs(ctx)
     specs = [root / p for p in names if (root / p).is_file()]
     for spec in specs:  # a policy's own set must be the one it was trained on (even cached)
-        if spec.name == SPEC_NAME and (spec.parent / "manifest.json").is_file():
+        if spec.name == SPEC_NAME and is_policy_folder(spec.parent):
             check_bound(spec.parent)
     notes = tuple(f"distinctness: no training-set spec at {p}; skipped"
                   for p in names if not (root / p).is_file())
@@ -103,7 +104,7 @@ def training_specs(ctx: CampaignContext) -> list[str]:
     from assure.distinct.spec import SPEC_NAME
 
     own = [f"{e.name.rstrip('/')}/{SPEC_NAME}" for e in ctx.cfg.navigators
-           if e.name not in BASELINES and (ctx.root / e.name / "manifest.json").is_file()]
+           if e.name not in BASELINES and is_policy_folder(ctx.root / e.name)]
     return list(dict.fromkeys(own + list(ctx.cfg.distinctness_train)))
 
 

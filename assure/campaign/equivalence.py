@@ -15,6 +15,7 @@ from typing import Any
 from assure.campaign.context import CampaignContext
 from assure.campaign.plan import paper_configs
 from assure.fileio import sha256_file
+from assure.navigators.manifest import manifest_sha256
 from assure.results.candidate import Candidate
 
 
@@ -41,7 +42,7 @@ def _one(ctx: CampaignContext, candidate: Candidate) -> dict[str, Any]:
 
     policy, artifact = ctx.root / candidate.policy, ctx.root / str(candidate.deployment)
     options = _options(ctx)
-    inputs = [sha256_file(policy / "manifest.json"), sha256_file(artifact), asdict(options)]
+    inputs = [manifest_sha256(policy), sha256_file(artifact), asdict(options)]
 
     def compute() -> dict[str, Any]:
         found = equivalence_evidence(policy, artifact, options)

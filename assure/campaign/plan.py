@@ -12,9 +12,11 @@ from assure.environment import environment_fingerprint
 from assure.errors import InputError
 from assure.fileio import sha256_file
 from assure.fingerprint import code_fingerprint
+from assure.navigators.manifest import MANIFEST, manifest_path
 from assure.navigators.registry import navigator_source
 from assure.results.candidate import Candidate
 from assure.results.layout_source import LayoutSource, RandomLayouts, SuiteFile
+from assure.shield.faults import parse_faults
 from assure.shield.modes import ShieldMode
 from assure.shield.risk_declaration import risk_record
 
@@ -58,7 +60,7 @@ def available_navigators(
                 notes.append(f"navigator {name}: no policy folder at {root / name}; skipped")
                 continue
             raise InputError(f"navigator {name!r}: no baseline or plugin of that name and no "
-                             f"{root / name}/manifest.json nor .onnx file; train it or mark "
+                             f"{manifest_path(root / name)} nor .onnx file; train it or mark "
                              "it optional")
         chosen.append((name, list(entry.modes)))
     return chosen, notes
@@ -94,7 +96,7 @@ def with_candidates(cfg: CampaignConfig, root: Path, candidates: list[Candidate]
     for cand in candidates:
         if navigator_source(cand.policy, root) is None:
             raise InputError(f"candidate {cand.name}: no policy folder at {root / cand.policy} "
-                             "(no manifest.json), .onnx file nor plugin; train it or fix the "
+                             f"(no {MANIFEST}), .onnx file nor plugin; train it or fix the "
                              "path")
         if cand.deployment and not (root / cand.deployment).is_file():
             raise InputError(f"candidate {cand.name}: deployment {root / cand.deployment} "
@@ -245,12 +247,17 @@ def _fault_units(
 ) -> list[Unit]:
     present = {name for name, _ in navigators}
     units: list[Unit] = []
-    for part in fault_layouts(cfg, quick, suites):
+    parts = fault_layouts(cfg, quick, suites)
+    # Each spec parsed once (the config checked them): its units carry the models.
+    specs = dict.fromkeys(spec for part in parts for spec in part.settings)
+    models = {spec: parse_faults(spec) for spec in specs}
+    for part in parts:
         for name, shields in _fault_runs(cfg, present):
             for shield in shields:
                 for fault in ["none", *part.settings]:
                     template = {**navigator_fields(name, root), **shield_fields(cfg, shield),
-                                "fault": fault, "suite": part.suite, "source": part.source,
+                                "fault": fault, "faults": models.get(fault),
+                                "suite": part.suite, "source": part.source,
                                 "kind": "fault", "code": code_fingerprint(),
                                 "environment": environment_fingerprint(),
                                 "campaign_seed": cfg.seed, "deterministic": cfg.deterministic,

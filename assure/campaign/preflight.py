@@ -14,6 +14,7 @@ from assure.backends import get_backend
 from assure.campaign.config import CampaignConfig
 from assure.campaign.plan import available_navigators
 from assure.errors import InputError
+from assure.navigators.manifest import is_policy_folder
 from assure.navigators.registry import BASELINES
 from assure.outputs import check_dir_target, check_not_inputs
 
@@ -67,7 +68,7 @@ def _check_navigator(name: str, root: Path) -> None:
     from assure.navigators.registry import make_navigator, navigator_source
 
     source = navigator_source(name, root)
-    if source is None or not (root / name / "manifest.json").is_file():
+    if source is None or not is_policy_folder(root / name):
         # ONNX files and plugins: loaded (and contract-checked) now, not in unit one.
         make_navigator(source[0] if source else name)
         return

@@ -10,6 +10,7 @@ from assure.campaign.context import CampaignContext
 from assure.campaign.plan import PreparedSuite
 from assure.fileio import input_name, sha256_file
 from assure.navigators import plugins
+from assure.navigators.manifest import is_policy_folder
 from assure.navigators.onnx_format import sidecar_path
 from assure.navigators.registry import BASELINES, ONNX_SUFFIX
 
@@ -38,7 +39,7 @@ def input_files(ctx: CampaignContext) -> list[Path]:
     files = [ctx.config_path.resolve(), ctx.ffa_path, ctx.requirements_path]
     for entry in cfg.navigators:
         folder = root / entry.name
-        if (folder / "manifest.json").is_file():
+        if is_policy_folder(folder):
             files += sorted(p for p in folder.iterdir() if p.is_file())
         elif folder.suffix == ONNX_SUFFIX:  # an ONNX navigator and its sidecar manifest
             files += [folder, sidecar_path(folder)]

@@ -10,6 +10,7 @@ from typing import Any
 from assure.campaign.context import CampaignContext
 from assure.errors import InputError
 from assure.inputs import read_json, read_text
+from assure.navigators.manifest import is_policy_folder, read_manifest
 
 LOG_JSON, LOG_CSV = "training_log.json", "training_log.csv"
 """The log files a policy folder holds (assure.training writes both)."""
@@ -47,14 +48,7 @@ def check_training_records(folders: list[Path]) -> None:
 
 
 def _manifest(folder: Path) -> dict[str, Any] | None:
-    manifest = folder / "manifest.json"
-    if not manifest.is_file():
-        return None
-    data = read_json(manifest, "policy manifest")
-    if not isinstance(data, dict):
-        raise InputError(f"{manifest}: a JSON {type(data).__name__}, not a manifest object; "
-                         "restore the policy folder")
-    return data
+    return read_manifest(folder) if is_policy_folder(folder) else None
 
 
 def _run_seed(manifest: dict[str, Any]) -> int | None:

@@ -13,15 +13,16 @@ from __future__ import annotations
 
 import hashlib
 import json
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass, field, fields
 from typing import Any
 
 import numpy as np
 
-from assure.evaluation.build import build_disturbance, build_navigator
+from assure.evaluation.build import build_navigator
 from assure.evaluation.runner import evaluate_layouts, run_batch
 from assure.results.conditions import MoveMode, RunConditions
 from assure.results.layout_source import LayoutSource, RandomLayouts, content_key
+from assure.shield.faults import FaultSet, parse_faults
 from assure.shield.risk_declaration import risk_options
 from assure.world.streams import STREAM_VERSION, run_seed
 
@@ -60,13 +61,21 @@ class Unit:
     environment: str = ""
     """Fingerprint of the interpreter and dependencies (assure.environment): part of the
     store key like ``code``, so a store made in another environment is re-run, not reused."""
+    faults: FaultSet | None = field(default=None, compare=False, repr=False)
+    """``fault`` parsed: the plan parses each spec once per campaign and every unit of it
+    carries the models to its worker (None for ``none``). Not part of the key or the spec:
+    ``fault`` is."""
+
+    def __post_init__(self) -> None:
+        if self.faults is None and self.fault != "none":  # a unit made outside the plan
+            object.__setattr__(self, "faults", parse_faults(self.fault))
 
     @property
     def run_key(self) -> tuple[str, str, str, str, bool]:
         return (self.navigator, self.suite, self.shield, self.fault, self.deterministic)
 
     def spec(self) -> dict[str, Any]:
-        out = asdict(self)
+        out = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "faults"}
         out["source"] = self.source.to_dict()
         return out
 
@@ -116,9 +125,8 @@ def execute(unit: Unit) -> dict[str, np.ndarray]:
     """Evaluate one unit; a pure function of the unit (safe in any process)."""
     navigator = build_navigator(unit.navigator_path, unit.shield, risk_options(unit.risk),
                                 reuse=True)
-    disturbance, _ = build_disturbance(unit.fault)
     kw = {"deterministic": unit.deterministic, "max_steps": unit.max_steps,
-          "disturbance": disturbance}
+          "disturbance": unit.faults}
     src = unit.source
     if isinstance(src, RandomLayouts):
         batch = src.batch(unit.stop).subset(slice(unit.start, unit.stop))

@@ -19,6 +19,7 @@ from assure.errors import InputError
 from assure.fileio import sha256_file
 from assure.inputs import read_json
 from assure.limits import MAX_GRID_SIDE
+from assure.navigators.manifest import is_policy_folder, manifest_path, read_manifest
 from assure.world.sampling import CHUNK, LayoutStream, SamplerSpec
 
 SAMPLER = "assure.world.sampling.LayoutStream"
@@ -85,7 +86,7 @@ def read_training_spec(spec: str | os.PathLike[str] | dict[str, Any]) -> Trainin
     path = Path(spec)
     if path.is_dir():
         path = path / SPEC_NAME
-    if path.name == SPEC_NAME and (path.parent / "manifest.json").is_file():
+    if path.name == SPEC_NAME and is_policy_folder(path.parent):
         check_bound(path.parent)  # a policy's own set: the one it was trained on, or refused
     if not path.exists():
         raise InputError(f"{path}: no such file; give a {SPEC_NAME} or a suite")
@@ -186,11 +187,10 @@ def check_bound(folder: str | Path) -> Path:
     """``folder/training_set.json`` once it is the set the manifest recorded; InputError
     naming the difference otherwise."""
     folder = Path(folder)
-    manifest = read_json(folder / "manifest.json", "policy manifest")
-    record = manifest.get(RECORD_KEY) if isinstance(manifest, dict) else None
+    record = read_manifest(folder).get(RECORD_KEY)
     spec = folder / SPEC_NAME
     if not isinstance(record, dict) or not isinstance(record.get("sha256"), str):
-        raise InputError(f"{folder / 'manifest.json'}: no {RECORD_KEY} record (the training "
+        raise InputError(f"{manifest_path(folder)}: no {RECORD_KEY} record (the training "
                          "set the weights were trained on); re-train the policy or add the "
                          "record (docs/evidence.md, 'Training set')")
     digest = sha256_file(spec)
@@ -200,7 +200,7 @@ def check_bound(folder: str | Path) -> Path:
                          "time); restore the policy's own training_set.json")
     lessons = read_json(spec, "training-set spec").get("lessons")
     if lessons != record.get("streams"):
-        raise InputError(f"{folder / 'manifest.json'}: its {RECORD_KEY} streams differ from "
+        raise InputError(f"{manifest_path(folder)}: its {RECORD_KEY} streams differ from "
                          f"{spec}'s lessons; the manifest was edited: re-train the policy")
     return spec
 

@@ -36,6 +36,7 @@ from assure.errors import InputError
 from assure.evaluation.runner import evaluate_config
 from assure.fileio import sha256_file
 from assure.navigators.base import Navigator
+from assure.navigators.manifest import MANIFEST, is_policy_folder, manifest_sha256
 from assure.navigators.registry import make_navigator
 from assure.world.actions import DEFAULT_MAX_STEPS, Outcome
 from assure.world.gridbatch import View
@@ -131,11 +132,11 @@ def equivalence_evidence(policy: str | Path, model: str | Path,
     """:func:`compare_navigators` of an ONNX file against its policy folder, with both
     files' sha256 and whether the file's metadata names this policy's manifest."""
     policy, model = Path(policy), Path(model)
-    if model.suffix != ".onnx" or not (policy / "manifest.json").is_file():
+    if model.suffix != ".onnx" or not is_policy_folder(policy):
         raise InputError(f"equivalence {policy} {model}: give a policy folder (holding "
-                         "manifest.json) and an .onnx file exported from it")
+                         f"{MANIFEST}) and an .onnx file exported from it")
     found = compare_navigators(str(policy), str(model), options)
-    manifest_sha = sha256_file(policy / "manifest.json")
+    manifest_sha = manifest_sha256(policy)
     named = make_navigator(str(model)).metadata["assure.source_manifest_sha256"]
     return {**found, "reference_manifest_sha256": manifest_sha,
             "artifact_sha256": sha256_file(model), "artifact_source_manifest_sha256": named,

@@ -32,6 +32,7 @@ from assure.gate.decision import EvidenceFolder, GateResult, run_gate
 from assure.gate.recheck import RecheckOptions
 from assure.inputs import parse_json
 from assure.limits import MAX_HASHED_BYTES
+from assure.navigators.manifest import MANIFEST, is_policy_folder, manifest_path
 from assure.safety import signing
 
 
@@ -54,8 +55,8 @@ def release(
     except InputError as exc:  # bad input (exit 2), as in the gate: nothing was judged
         raise InputError(f"release of {candidate} refused: {exc}") from None
     policy = Path(root) / cand.policy
-    if not (policy / "manifest.json").is_file():
-        raise InputError(f"{policy}: no manifest.json; give a policy folder made by assure train")
+    if not is_policy_folder(policy):
+        raise InputError(f"{policy}: no {MANIFEST}; give a policy folder made by assure train")
     _check_folder(policy)
     _verify(policy)
     gate = run_gate(evidence_dir, cand.name, baseline_dir, root=root, recheck=recheck,
@@ -63,7 +64,7 @@ def release(
     if not gate.passed:
         raise CheckFailed(f"release of {cand.name} refused: the gate failed ({_why(gate)})")
     files = _read_listed(policy, folder.results.inputs, Path(root))
-    digest = hashlib.sha256(files["manifest.json"]).hexdigest()
+    digest = hashlib.sha256(files[MANIFEST]).hexdigest()
     target = Path(out_root) / f"{policy.name}-{digest[:12]}"
     if target.exists():
         raise InputError(f"{target}: already released; remove it to release again")
@@ -133,8 +134,8 @@ def _listed(manifest: bytes, where: Path) -> list[str]:
 def _read_listed(policy: Path, inputs: dict[str, str], root: Path) -> dict[str, bytes]:
     """manifest.json, the files it lists and signature.json, read once each and checked
     against the sha256 the evidence records: the bytes released are the bytes gated."""
-    files = {"manifest.json": _read_nofollow(policy / "manifest.json")}
-    names = _listed(files["manifest.json"], policy / "manifest.json")
+    files = {MANIFEST: _read_nofollow(manifest_path(policy))}
+    names = _listed(files[MANIFEST], manifest_path(policy))
     if (policy / "signature.json").exists():
         names.append("signature.json")
     for name in names:

@@ -20,6 +20,7 @@ from assure.navigators.contract import check_navigator
 from assure.navigators.controls import CONTROLS
 from assure.navigators.guard import GuardedNavigator
 from assure.navigators.heuristic import HeuristicNavigator, RandomWalkNavigator
+from assure.navigators.manifest import MANIFEST, is_policy_folder, manifest_sha256
 from assure.navigators.planner import PlannerNavigator
 
 BASELINES: dict[str, Callable[[], Navigator]] = {
@@ -58,11 +59,11 @@ def make_navigator(name: str) -> Navigator:
         from assure.navigators.onnx_navigator import load_onnx_navigator
 
         return checked(load_onnx_navigator(path))
-    if (path / "manifest.json").is_file():
+    if is_policy_folder(path):
         return checked(load_policy_folder(path))
     raise InputError(
         f"--navigator {name!r}: not a baseline ({', '.join(BASELINES)}), a plugin "
-        "(module:Class), an .onnx file nor a policy folder holding manifest.json"
+        f"(module:Class), an .onnx file nor a policy folder holding {MANIFEST}"
     )
 
 
@@ -79,8 +80,8 @@ def navigator_source(name: str, root: Path) -> tuple[str, str] | None:
     path = root / name
     if path.suffix == ONNX_SUFFIX and path.is_file():
         return str(path), sha256_file(path)
-    if (path / "manifest.json").is_file():
-        return str(path), sha256_file(path / "manifest.json")
+    if is_policy_folder(path):
+        return str(path), manifest_sha256(path)
     return None
 
 
@@ -104,10 +105,10 @@ def content_sha256(name: str) -> str | None:
         return sha256_file(path)
     if name in BASELINES or plugins.resolve(name) is not None:
         return None
-    if not (path / "manifest.json").is_file() or not _policy_verifiers:
+    if not is_policy_folder(path) or not _policy_verifiers:
         return None
     _policy_verifiers[-1](path)
-    return sha256_file(path / "manifest.json")
+    return manifest_sha256(path)
 
 
 def load_policy_folder(path: Path) -> Navigator:

@@ -105,6 +105,26 @@ def test_the_study_runs_every_configuration_and_its_suites(tmp_path: Path) -> No
                     ("fault-tiny", "none"): 6, ("fault-tiny", "sensor-miss=0.1"): 6}
 
 
+def test_each_fault_spec_is_parsed_once_and_carried_by_its_units(tmp_path: Path,
+                                                                 monkeypatch) -> None:
+    """The plan parses each spec once per campaign; every unit of it carries the models to
+    its worker (no unit parses again), and the models are not part of the unit's key."""
+    import assure.campaign.plan as plan
+    import assure.campaign.units as units_module
+
+    calls: list[str] = []
+    real = plan.parse_faults
+    monkeypatch.setattr(plan, "parse_faults", lambda spec: calls.append(spec) or real(spec))
+    monkeypatch.setattr(units_module, "parse_faults", lambda spec: pytest.fail(spec))
+    units = _fault_units(tmp_path, shields=["off", "mask"])
+    assert sorted(calls) == ["sensor-miss=0.1", "wind=0.1"]
+    faulted = [u for u in units if u.fault != "none"]
+    assert faulted and all(u.faults is not None for u in faulted)
+    assert len({id(u.faults) for u in faulted}) == 2  # one FaultSet per spec, shared
+    assert all(u.faults is None for u in units if u.fault == "none")
+    assert "faults" not in faulted[0].spec()
+
+
 def test_quick_runs_every_configuration_at_the_quick_episodes(tmp_path: Path) -> None:
     cfg = load_campaign(_write(tmp_path, {"configurations": [
         {"size": 8, "obstacles": 4}, {"size": 8, "obstacles": 10, "episodes": 700}]},
