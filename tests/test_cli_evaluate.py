@@ -40,7 +40,7 @@ def test_evaluate_a_suite_and_write_records(run_cli, tmp_path):
 @pytest.mark.parametrize(
     ("args", "needle"),
     [
-        (["--navigator", "nope", "--size", "8", "--obstacles", "2"], "--navigator 'nope'"),
+        (["--navigator", "nope", "--size", "8", "--obstacles", "2"], "navigator 'nope'"),
         (["--navigator", "heuristic", "--size", "8", "--obstacles", "-1"], "obstacles -1"),
         (["--navigator", "heuristic", "--size", "4", "--obstacles", "15"], "at most 14"),
         (["--navigator", "heuristic", "--size", "8", "--obstacles", "2", "--episodes", "-3"],

@@ -50,9 +50,9 @@ def _specs(v: list[str]) -> list[str]:
 
     for spec in v:
         try:
-            parse_faults(spec)
+            parse_faults(spec, label="")  # the error names the config key
         except InputError as exc:
-            raise ValueError(f"{spec!r}: {str(exc).removeprefix('--fault: ')}") from None
+            raise ValueError(str(exc)) from None
     return unique(v, "fault setting")
 
 

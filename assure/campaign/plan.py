@@ -79,12 +79,12 @@ def declared_candidates(cfg: CampaignConfig, override: list[str] | None) -> list
 
 
 def _declared_risk(cfg: CampaignConfig, cand: Candidate) -> Candidate:
-    """A ``--candidate`` with the risk part takes the model the config declares for it."""
+    """A candidate with the risk part takes the model the config declares for it."""
     if not cand.shield.has("risk"):
         return cand
     risk = cfg.risk_models().get(str(cand.shield))
     if risk is None:
-        raise InputError(f"--candidate {cand.name}: {missing_message(cand.shield)} under "
+        raise InputError(f"candidate {cand.name}: {missing_message(cand.shield)} under "
                          "candidates: in the campaign config")
     return replace(cand, risk=risk)
 

@@ -56,7 +56,7 @@ def _setting(args: argparse.Namespace) -> Setting:
     if args.episodes < 1:
         raise InputError(f"--episodes {args.episodes}: the budget must be at least 1")
     limits.check_int(args.episodes, "--episodes", 1, limits.MAX_EPISODES)
-    faults = parse_faults(args.fault)
+    faults = parse_faults(args.fault, "--fault")
     event_models(faults)  # refuses what cannot be weighted before anything flies
     event = FailureEvent.parse(args.event)
     shield = args.shield
@@ -71,10 +71,7 @@ def _proposal(spec: str | None) -> dict[str, float] | None:
         return None
     from assure.shield.faults import describe_faults
 
-    try:
-        return describe_faults(parse_faults(spec))
-    except InputError as exc:
-        raise InputError(str(exc).replace("--fault", "--proposal", 1)) from None
+    return describe_faults(parse_faults(spec, "--proposal"))
 
 
 def run(args: argparse.Namespace) -> int:

@@ -73,7 +73,7 @@ def run(args: argparse.Namespace) -> int:
     risk = build_risk(args.shield, args.assume, args.risk_delta, args.risk_fallback)
     route = build_route(args.shield, args.route_weight)
     navigator = build_navigator(args.navigator, args.shield, risk, route)
-    disturbance, faults = build_disturbance(args.fault)
+    disturbance, faults = build_disturbance(args.fault, "--fault")
     kw = {"deterministic": args.deterministic, "max_steps": args.max_steps,
           "disturbance": disturbance}
     if args.suite:

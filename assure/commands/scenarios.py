@@ -155,7 +155,9 @@ def _falsify_options(args: argparse.Namespace) -> FalsifyOptions:
     repeats = args.repeats or (4 if args.stochastic else 1)
     opts = FalsifyOptions(deterministic=not args.stochastic, repeats=repeats,
                           max_steps=args.max_steps, max_counterexamples=args.stop_after)
-    check_request(args.size, args.budget, args.budget_episodes, opts)
+    check_request(args.size, args.budget, args.budget_episodes, opts,
+                  {"size": "--size", "budget_s": "--budget",
+                   "budget_episodes": "--budget-episodes"})
     return opts
 
 

@@ -50,11 +50,13 @@ def loaded_navigator(name: str) -> Navigator:
     return _LOADED[key]
 
 
-def build_disturbance(spec: str | None) -> tuple[Disturbance | None, dict[str, Any]]:
-    """The fault models of a ``--fault`` spec (None for none) and their settings."""
+def build_disturbance(spec: str | None, label: str = "fault"
+                      ) -> tuple[Disturbance | None, dict[str, Any]]:
+    """The fault models of a fault spec (None for none) and their settings; a bad spec is
+    an InputError naming the spec ``label`` (assure.shield.faults.parse_faults)."""
     if not spec or spec == "none":
         return None, {}
     from assure.shield.faults import describe_faults, parse_faults
 
-    disturbance = parse_faults(spec)
+    disturbance = parse_faults(spec, label)
     return disturbance, describe_faults(disturbance)

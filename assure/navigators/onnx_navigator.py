@@ -109,7 +109,7 @@ def _modules(path: Path) -> tuple[Any, Any]:
         import onnx
         import onnxruntime
     except ImportError:
-        raise InputError(f"--navigator {path}: onnx and onnxruntime are not installed; "
+        raise InputError(f"navigator {path}: onnx and onnxruntime are not installed; "
                          f"{fmt.INSTALL}") from None
     onnxruntime.set_default_logger_severity(3)  # its C warnings would break the one line
     return onnx, onnxruntime

@@ -66,15 +66,15 @@ def load_plugin(name: str) -> Navigator:
     """An instance of the plugin class ``name`` names, not yet contract-checked."""
     spec = resolve(name)
     if spec is None:
-        raise InputError(f"--navigator {name!r}: not module:Class nor an entry point of "
+        raise InputError(f"navigator {name!r}: not module:Class nor an entry point of "
                          f"{GROUP}; write package.module:ClassName")
     cls = _import_class(name, spec)
     try:
-        navigator = call_bounded(f"--navigator {name!r}: {spec}()", cls)
+        navigator = call_bounded(f"navigator {name!r}: {spec}()", cls)
     except ForeignFailure:
         raise
     except Exception as exc:  # the plugin's own code: any failure is the plugin's
-        raise InputError(f"--navigator {name!r}: {spec}() raised {type(exc).__name__}: "
+        raise InputError(f"navigator {name!r}: {spec}() raised {type(exc).__name__}: "
                          f"{exc}; the class must build with no arguments") from None
     _check_protocol(name, navigator)
     if getattr(type(navigator), "name", Navigator.name) == Navigator.name:
@@ -85,33 +85,33 @@ def load_plugin(name: str) -> Navigator:
 def _import_class(name: str, spec: str) -> type:
     module_name, _, class_name = spec.partition(":")
     try:
-        module = call_bounded(f"--navigator {name!r}: import {module_name}",
+        module = call_bounded(f"navigator {name!r}: import {module_name}",
                               importlib.import_module, module_name)
     except ForeignFailure:
         raise
     except Exception as exc:  # ImportError, or the module's own code failing at import
-        raise InputError(f"--navigator {name!r}: cannot import module {module_name!r} "
+        raise InputError(f"navigator {name!r}: cannot import module {module_name!r} "
                          f"({type(exc).__name__}: {exc}); install it or add its folder to "
                          "PYTHONPATH") from None
     cls = getattr(module, class_name, None)
     if not inspect.isclass(cls):
-        raise InputError(f"--navigator {name!r}: module {module_name!r} has no class "
+        raise InputError(f"navigator {name!r}: module {module_name!r} has no class "
                          f"{class_name!r}; name a class defined in it")
     if inspect.isabstract(cls):
         missing = ", ".join(sorted(cls.__abstractmethods__))
-        raise InputError(f"--navigator {name!r}: {spec} does not define {missing}; {FIX}")
+        raise InputError(f"navigator {name!r}: {spec} does not define {missing}; {FIX}")
     return cls
 
 
 def _check_protocol(name: str, navigator: Any) -> None:
     """The protocol's methods are there (check_navigator then checks what they do)."""
     if not isinstance(navigator, Navigator):
-        raise InputError(f"--navigator {name!r}: {type(navigator).__name__} is not a "
+        raise InputError(f"navigator {name!r}: {type(navigator).__name__} is not a "
                          f"Navigator; {FIX}")
     missing = [m for m in ("distribution", "predict", "initial_state", "reset_state",
                            "episode_stats") if not callable(getattr(navigator, m, None))]
     if missing:
-        raise InputError(f"--navigator {name!r}: {', '.join(missing)} not callable; {FIX}")
+        raise InputError(f"navigator {name!r}: {', '.join(missing)} not callable; {FIX}")
 
 
 MAX_PLUGIN_FILES = 2000
@@ -138,7 +138,7 @@ def plugin_files(name: str) -> list[Path]:
         files = Path(top.__file__).parent.glob("*.py")
     found = sorted(p for p in files if p.is_file())
     if len(found) > MAX_PLUGIN_FILES:
-        raise InputError(f"--navigator {name!r}: its module tree holds {len(found)} files, "
+        raise InputError(f"navigator {name!r}: its module tree holds {len(found)} files, "
                          f"more than {MAX_PLUGIN_FILES} (docs/limits.md); package it alone")
     return found
 

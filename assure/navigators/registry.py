@@ -62,7 +62,7 @@ def make_navigator(name: str) -> Navigator:
     if is_policy_folder(path):
         return checked(load_policy_folder(path))
     raise InputError(
-        f"--navigator {name!r}: not a baseline ({', '.join(BASELINES)}), a plugin "
+        f"navigator {name!r}: not a baseline ({', '.join(BASELINES)}), a plugin "
         f"(module:Class), an .onnx file nor a policy folder holding {MANIFEST}"
     )
 

@@ -21,6 +21,7 @@ have gone on and found other counterexamples.
 from __future__ import annotations
 
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -164,32 +165,39 @@ def falsify(
 
 
 def check_request(size: int, budget_s: float | None, budget_episodes: int | None,
-                  opts: FalsifyOptions) -> None:
-    """Raise :class:`InputError` on a request :func:`falsify` cannot run (before any work)."""
+                  opts: FalsifyOptions, names: Mapping[str, str] | None = None) -> None:
+    """Raise :class:`InputError` on a request :func:`falsify` cannot run (before any work).
+
+    ``names``: how the caller names ``size``, ``budget_s`` and ``budget_episodes`` in its
+    messages (the command line: ``--size``, ``--budget``, ``--budget-episodes``); by default
+    as the parameters, which are the campaign config's keys.
+    """
+    said = {k: k for k in ("size", "budget_s", "budget_episodes")} | dict(names or {})
     if not 3 <= size <= 256:
-        raise InputError(f"--size {size}: must be between 3 and 256")
+        raise InputError(f"{said['size']} {size}: must be between 3 and 256")
     if budget_s is None and budget_episodes is None:
-        raise InputError("falsification needs --budget-episodes N (and may add --budget "
-                         "SECONDS as a wall-clock guard)")
+        raise InputError(f"falsification needs {said['budget_episodes']} N (and may add "
+                         f"{said['budget_s']} SECONDS as a wall-clock guard)")
     if budget_s is not None and not (isinstance(budget_s, float | int)
                                      and 0 < budget_s <= MAX_BUDGET_S):
-        raise InputError(f"--budget {budget_s}: must be a positive number of seconds, "
-                         f"at most {MAX_BUDGET_S:.0f}")
+        raise InputError(f"{said['budget_s']} {budget_s}: must be a positive number of "
+                         f"seconds, at most {MAX_BUDGET_S:.0f}")
     if opts.population < 2:
         raise InputError(f"population {opts.population}: must be at least 2")
     if budget_episodes is not None:
-        _check_episodes(budget_episodes, opts.population * opts.repeats)
+        _check_episodes(budget_episodes, opts.population * opts.repeats,
+                        said["budget_episodes"])
     lo, hi = opts.density
     if not 0.0 <= lo <= hi < 1.0:
         raise InputError(f"density {opts.density}: need 0 <= low <= high < 1")
 
 
-def _check_episodes(budget: int, first: int) -> None:
+def _check_episodes(budget: int, first: int, name: str) -> None:
     """The budget must pay for the first population, or the search would evaluate nothing."""
     if isinstance(budget, bool) or not isinstance(budget, int):
-        raise InputError(f"--budget-episodes {budget!r}: must be a whole number of episodes")
+        raise InputError(f"{name} {budget!r}: must be a whole number of episodes")
     if not first <= budget <= MAX_BUDGET_EPISODES:
-        raise InputError(f"--budget-episodes {budget}: must be between {first} (one "
+        raise InputError(f"{name} {budget}: must be between {first} (one "
                          f"population of layouts x rollouts) and {MAX_BUDGET_EPISODES}")
 
 

@@ -312,43 +312,45 @@ MAX_ANOMALY_SIGMA = 100.0
 _NAMES = {cls: name for name, (cls, _) in _KINDS.items()}
 
 
-def parse_faults(spec: str | None) -> FaultSet | None:
-    """A FaultSet from ``"name=value,..."``; None for no fault. Bad spec: InputError."""
+def parse_faults(spec: str | None, label: str = "fault") -> FaultSet | None:
+    """A FaultSet from ``"name=value,..."``; None for no fault. Bad spec: an InputError
+    naming the spec ``label``, as the caller names it (``--fault`` on the command line; '' where the
+    caller names it itself, as a config key)."""
     if spec is None or spec.strip().lower() in ("", "none"):
         return None
-    models, seen = [], set()
+    models, seen, lead = [], set(), f"{label}: " if label else ""
     for item in spec.split(","):
-        name, value = _parse_item(item.strip())
+        name, value = _parse_item(item.strip(), lead)
         if name in seen:
-            raise InputError(f"--fault: {name!r} given twice; give each fault once")
+            raise InputError(f"{lead}{name!r} given twice; give each fault once")
         seen.add(name)
         models.append(_KINDS[name][0](value))
     return FaultSet(tuple(models))
 
 
-def _parse_item(item: str) -> tuple[str, float]:
+def _parse_item(item: str, lead: str) -> tuple[str, float]:
     name, sep, text = item.partition("=")
     name = name.strip()
     if name not in _KINDS or not sep:
         raise InputError(
-            f"--fault: {item!r} is not NAME=VALUE with NAME one of {', '.join(_KINDS)} "
+            f"{lead}{item!r} is not NAME=VALUE with NAME one of {', '.join(_KINDS)} "
             "(e.g. sensor-miss=0.05,wind=0.1)"
         )
     try:
         value = ascii_float(text)
     except ValueError:
-        raise InputError(f"--fault: {item!r}: the value must be a number in ASCII digits "
+        raise InputError(f"{lead}{item!r}: the value must be a number in ASCII digits "
                          "(e.g. wind=0.1)") from None
     if _KINDS[name][1] and not 0.0 <= value <= 1.0:
-        raise InputError(f"--fault: {item!r} must be in [0, 1]")
+        raise InputError(f"{lead}{item!r} must be in [0, 1]")
     if not math.isfinite(value) or value < 0.0:
-        raise InputError(f"--fault: {item!r} must be a finite number >= 0")
+        raise InputError(f"{lead}{item!r} must be a finite number >= 0")
     if name == "gps-noise" and value > MAX_GPS_SIGMA:
         # Beyond the largest grid the noise is the whole position (and 1e308 overflows).
-        raise InputError(f"--fault: {item!r}: sigma is at most {MAX_GPS_SIGMA:g} cells "
+        raise InputError(f"{lead}{item!r}: sigma is at most {MAX_GPS_SIGMA:g} cells "
                          "(docs/limits.md)")
     if name == "anomaly-noise" and value > MAX_ANOMALY_SIGMA:
-        raise InputError(f"--fault: {item!r}: sigma is at most {MAX_ANOMALY_SIGMA:g} (the "
+        raise InputError(f"{lead}{item!r}: sigma is at most {MAX_ANOMALY_SIGMA:g} (the "
                          "reading's scale is 1; beyond that it is noise only)")
     return name, value
 

@@ -57,6 +57,15 @@ def test_a_bad_fault_study_is_refused_naming_the_key_and_the_fix(
     _refused(tmp_path, needle, faults)
 
 
+@pytest.mark.parametrize("setting", ["wind=2", "rain=0.1", "wind=0.1,wind=0.2"])
+def test_a_bad_fault_setting_is_named_by_its_key_not_a_flag(tmp_path: Path,
+                                                            setting: str) -> None:
+    """A campaign-YAML user reads the key they wrote and the value, once; not --fault."""
+    name = setting.split("=")[0]
+    text = _refused(tmp_path, f"key 'faults.settings': '{name}", {"settings": [setting]})
+    assert "--" not in text
+
+
 def test_one_model_per_shield_mode(tmp_path: Path) -> None:
     other = {**RISK, "assume": "wind=0.1"}
     text = _refused(tmp_path, "declared with another model", {"shields": [RISK]},

@@ -145,7 +145,7 @@ def test_the_wall_clock_guard_is_recorded_when_it_stops_the_search(slow_evaluato
 
 
 def test_a_budget_must_be_given_and_must_pay_for_one_population():
-    with pytest.raises(InputError, match="--budget-episodes"):
+    with pytest.raises(InputError, match="needs budget_episodes N"):
         falsify(HeuristicNavigator(), 8, options=EPISODE_BUDGET)
     with pytest.raises(InputError, match="between 24"):
         falsify(HeuristicNavigator(), 8, options=EPISODE_BUDGET, budget_episodes=23)

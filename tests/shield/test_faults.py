@@ -40,7 +40,7 @@ def test_parse_describe_and_format():
 @pytest.mark.parametrize(
     ("spec", "message"),
     [
-        ("wind=1.5", "--fault: 'wind=1.5' must be in [0, 1]"),
+        ("wind=1.5", "fault: 'wind=1.5' must be in [0, 1]"),
         ("sensor-miss=-0.1", "'sensor-miss=-0.1' must be in [0, 1]"),
         ("gps-noise=-1", "'gps-noise=-1' must be a finite number >= 0"),
         ("gps-noise=inf", "'gps-noise=inf' must be a finite number >= 0"),
