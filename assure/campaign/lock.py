@@ -34,8 +34,8 @@ class StoreLock:
         except BlockingIOError:
             holder = os.pread(fd, 32, 0).decode("ascii", "replace").strip() or "unknown"
             os.close(fd)
-            raise InputError(f"--out {self.path.parent}: another campaign (pid {holder}) is "
-                             "writing this store; wait for it or choose another --out") from None
+            raise InputError(f"{self.path.parent}: another campaign (pid {holder}) is writing "
+                             "this store; wait for it or choose another output folder") from None
         os.ftruncate(fd, 0)
         os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
         self._fd = fd

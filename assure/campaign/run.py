@@ -84,8 +84,8 @@ def run_campaign(
         try:
             if not store.check_config(_fingerprint(cfg, quick), _origin(cfg)):
                 raise InputError(
-                    f"--out {out_dir}: holds results of another campaign (or of a --quick "
-                    "run), which stay valid and resumable: choose another --out"
+                    f"{out_dir}: holds results of another campaign (or of a quick run), "
+                    "which stay valid and resumable: choose another output folder"
                 )
             ctx = CampaignContext(cfg, config_path, root, out_dir, store, quick,
                                   tuple(declared), stream_record(written, stream))
