@@ -10,6 +10,7 @@ import yaml
 
 from assure.campaign.run import run_campaign
 from assure.data import paper_tables
+from assure.results.training import TrainingSection
 from assure.world.sampling import sample_layouts
 from assure.world.suite import save_suite
 
@@ -35,6 +36,9 @@ def test_a_seed_runs_the_paper_configurations_only_and_is_spread_in_the_report(
     assert ("policies/p-seed1", "paper-32-32") in suites
     (entry,) = outcome.results["training"]
     assert entry["policy"] == "policies/p" and entry["seeds"][0]["policy"] == "policies/p-seed1"
+    training = TrainingSection.from_dict(outcome.results["training"])  # read back as written
+    assert training.to_dict() == outcome.results["training"]
+    assert training.seed_names() == {"policies/p-seed1"}
     html = (tmp_path / "out" / "report.html").read_text()
     assert "Seed spread: policies/p" in html and "policies/p-seed1 (seed 3)" in html
 

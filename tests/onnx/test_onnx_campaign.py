@@ -18,6 +18,7 @@ import yaml
 pytest.importorskip("onnxruntime")
 
 from assure.campaign.run import run_campaign  # noqa: E402
+from assure.results.equivalence import EquivalenceSection  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "gate"))
 from conftest import FFA, REQUIREMENTS, write_policy, write_project  # noqa: E402
@@ -107,6 +108,9 @@ def test_deployment_equivalence_is_evidence_and_gates(tmp_path: Path, mlp_policy
     assert gate.code == 1 and "REQ-E1" in gate.out
     saved = json.loads((other / "out" / "results.json").read_text())
     assert saved["equivalence"] == outcome.results["equivalence"]
+    typed = EquivalenceSection.from_dict(saved["equivalence"])  # read back as written
+    assert typed.to_dict() == saved["equivalence"]
+    assert not typed.records["policies/tiny@mask+rta"].source_matches
     jsonschema.validate(saved, json.loads(SCHEMA.read_text()))  # equivalence as documented
 
 
