@@ -165,7 +165,8 @@ def run_gate(
     rederived = _rederive(folder, root)
     forged += disagreements(folder.evidence, rederived) + _unsigned(root / cand.policy)
     stale = stale_inputs(folder.path, root, folder.results.inputs,
-                         folder.evidence.code_fingerprint, folder.results.environment)
+                         folder.evidence.code_fingerprint, folder.results.environment,
+                         named_folders(candidate, root))
     short = looser + shortfalls(bar, folder.results, cand, root)
     attempt = _attempt(folder, cand, base)
     m = 1 if ledger is None else ledgers.attempt_number(Path(ledger), attempt)
@@ -199,6 +200,17 @@ def run_gate(
         ledgers.record(Path(ledger), attempt, passed=result.passed,
                        level=bar.spec.comparisons.alpha / m)
     return result
+
+
+def named_folders(candidate: str | None, root: Path) -> tuple[Path, ...]:
+    """The candidate's policy folder when the gate's caller named one outside the root (a
+    model downloaded beside the checkout): the caller vouches for it, so the gate may read
+    it. A path results.json alone names never widens what the gate reads."""
+    if not candidate:
+        return ()
+    policy = Path(Candidate.parse(candidate).policy)
+    folder = policy if policy.is_absolute() else root / policy
+    return () if folder.resolve().is_relative_to(root.resolve()) else (folder,)
 
 
 def _attempt(folder: EvidenceFolder, cand: Candidate, base: BaselineRelease | None

@@ -44,10 +44,12 @@ def _inconsistent(run: RunRecord) -> list[str]:
 
 
 def stale_inputs(folder: Path, root: Path, inputs: dict[str, str], code: str,
-                 environment_then: dict | None = None) -> list[str]:
+                 environment_then: dict | None = None, also: tuple[Path, ...] = ()
+                 ) -> list[str]:
     """Inputs (and code, and environment) that differ from those the evidence was made
     from, each named. Hashing stops at the first changed input: the gate has its answer, and
-    hashing on would only spend time and tell what other files hold."""
+    hashing on would only spend time and tell what other files hold. ``also``: folders the
+    gate's caller named (a candidate outside the root), read like the root."""
     found = []
     if code != code_fingerprint():
         found.append(f"code: the installed assure differs from the code that made the evidence "
@@ -59,14 +61,15 @@ def stale_inputs(folder: Path, root: Path, inputs: dict[str, str], code: str,
                      f"gate's ({'; '.join(changed[:4])}); re-run the campaign where the gate "
                      "runs")
     for name, recorded in sorted(inputs.items()):
-        why = _changed(name, recorded, folder, root)
+        why = _changed(name, recorded, folder, root, also)
         if why:
             found.append(f"input {name}: {why}")
             break
     return found
 
 
-def _changed(name: str, recorded: str, folder: Path, root: Path) -> str:
+def _changed(name: str, recorded: str, folder: Path, root: Path, also: tuple[Path, ...] = ()
+             ) -> str:
     """Why one input is not as recorded ('' when it is)."""
     if name.startswith(PLUGIN_PREFIX):
         from assure.navigators.plugins import plugin_sha256
@@ -76,7 +79,7 @@ def _changed(name: str, recorded: str, folder: Path, root: Path) -> str:
                                            f"made (sha256 {recorded[:12]} recorded); re-run "
                                            "the campaign")
     try:
-        path = readable_input(name, folder, root)
+        path = readable_input(name, folder, root, also)
         if not path.is_file():
             return f"no longer at {path}; re-run the campaign"
         if sha256_file(path) != recorded:
@@ -87,10 +90,12 @@ def _changed(name: str, recorded: str, folder: Path, root: Path) -> str:
     return ""
 
 
-def readable_input(name: str, folder: Path, root: Path) -> Path:
+def readable_input(name: str, folder: Path, root: Path, also: tuple[Path, ...] = ()) -> Path:
     """Where the gate reads input ``name``: inside the evidence folder (``suite:NAME``),
-    the project root or the installed package, never elsewhere (InputError otherwise), so
-    results.json cannot make the gate open, hash or report on any file of the machine."""
+    the project root, the installed package or a folder the gate's caller named (``also``:
+    the candidate's policy folder given on the command line), never elsewhere (InputError
+    otherwise), so results.json cannot make the gate open, hash or report on any file of
+    the machine."""
     if name.startswith(SUITE_PREFIX):
         suite = name[len(SUITE_PREFIX):]
         if not SAFE_NAME.match(suite):
@@ -99,13 +104,19 @@ def readable_input(name: str, folder: Path, root: Path) -> Path:
         return _inside(folder / "suites" / f"{suite}.json", folder)
     if name.startswith(PACKAGE_INPUT):
         return _inside(input_path(name, root), Path(__file__).resolve().parents[1])
-    return _inside(input_path(name, root), root)
+    path = input_path(name, root)
+    for base in also:
+        if path.resolve().is_relative_to(base.resolve()):
+            return path
+    return _inside(path, root)
 
 
 def _inside(path: Path, base: Path) -> Path:
     if not path.resolve().is_relative_to(base.resolve()):
         raise InputError(f"{path}: lies outside {base} (the project root, the evidence "
-                         "folder or the package); the gate reads nothing else")
+                         "folder, the package or a candidate folder named to the gate); the "
+                         "gate reads nothing else (a candidate elsewhere: name its folder "
+                         "with --candidate)")
     return path
 
 
