@@ -107,14 +107,18 @@ def _counterexamples(result) -> list[str]:
 
 @pytest.fixture
 def slow_evaluator(monkeypatch):
-    """Every evaluator call takes 20 ms longer, as on a loaded machine or a slow backend."""
+    """Every evaluator call takes 20 ms longer, as on a loaded machine or a slow backend;
+    gives the count of slowed calls (a count, not a clock: the test holds under any load)."""
     real = judge_module.run_batch
+    calls = [0]
 
     def slowed(*args, **kwargs):
+        calls[0] += 1
         time.sleep(0.02)
         return real(*args, **kwargs)
 
     monkeypatch.setattr(judge_module, "run_batch", slowed)
+    return calls
 
 
 EPISODE_BUDGET = FalsifyOptions(population=24, max_steps=150)
@@ -124,10 +128,10 @@ def test_an_episode_budget_gives_the_same_counterexamples_however_slow_the_evalu
         request):
     fast = [falsify(HeuristicNavigator(), 8, seed=3, options=EPISODE_BUDGET,
                     budget_episodes=200) for _ in range(2)]
-    request.getfixturevalue("slow_evaluator")
+    slowed = request.getfixturevalue("slow_evaluator")
     slow = falsify(HeuristicNavigator(), 8, budget_s=600.0, seed=3, options=EPISODE_BUDGET,
                    budget_episodes=200)
-    assert _counterexamples(fast[0]) and slow.elapsed_s > fast[0].elapsed_s
+    assert _counterexamples(fast[0]) and slowed[0] > 0  # the slow run was slowed
     assert _counterexamples(fast[0]) == _counterexamples(fast[1]) == _counterexamples(slow)
     for run in (*fast, slow):
         assert run.stopped_by == "episodes" and run.complete
