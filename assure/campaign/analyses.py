@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
 from typing import Any
 
 from assure.campaign.context import CampaignContext, Found
@@ -43,6 +46,7 @@ def distinctness(ctx: CampaignContext, suites: list[PreparedSuite]) -> Found:
     notes = tuple(f"distinctness: no training-set spec at {p}; skipped"
                   for p in names if not (root / p).is_file())
     from assure.distinct import check_distinct
+    from assure.distinct.check import DistinctOptions
     from assure.safety import distinct_thresholds, load_requirements
 
     thresholds = distinct_thresholds(load_requirements(ctx.requirements_path))
@@ -52,10 +56,15 @@ def distinctness(ctx: CampaignContext, suites: list[PreparedSuite]) -> Found:
     limit = ctx.cfg.quick.distinct_train_limit if ctx.quick else None
     test: list = []
 
+    # The training side's lessons split over the campaign's worker processes (the same
+    # report for any number: assure.distinct.check); phases run one after another, so the
+    # workers are idle here.
+    options = DistinctOptions(workers=ctx.cfg.workers)
+
     def one(spec) -> dict[str, Any]:
         if not test:
             test.extend(evaluated_layouts(ctx, suites))
-        found = check_distinct(spec, test, thresholds, limit=limit).to_dict()
+        found = check_distinct(spec, test, thresholds, limit=limit, options=options).to_dict()
         # Named relative to the root (the evidence must not depend on where it was made);
         # a candidate's folder outside the root is named as given.
         return {**found, "train_source": input_name(spec, root)}
@@ -132,12 +141,13 @@ def falsification(ctx: CampaignContext) -> Found:
     quick = ctx.cfg.quick
     budget = ((quick.falsify_budget_episodes, quick.falsify_budget_s) if ctx.quick
               else (study.budget_episodes, study.budget_s))
-    runs, notes = [], []
+    notes, jobs = [], []
     for name in study.navigators:
         if not _exists(name, ctx):
             notes.append(f"falsification: navigator {name} not found; skipped")
             continue
-        runs.append(_falsify_one(ctx, name, budget))
+        jobs.append(_falsify_job(ctx, name, budget))
+    runs = _falsify_all(ctx, jobs)
     notes += [f"falsification: the {r['budget_s']} s guard stopped the search of "
               f"{r['navigator']} before its episode budget; the phase is incomplete"
               for r in runs if not r.get("complete", True)]
@@ -146,30 +156,66 @@ def falsification(ctx: CampaignContext) -> Found:
     return Found(found, tuple(notes))
 
 
-def _falsify_one(ctx: CampaignContext, name: str, budget: tuple[int, float | None]
-                 ) -> dict[str, Any]:
-    from assure.evaluation.build import build_navigator
-    from assure.scenarios.falsify import FalsifyOptions, falsify
+@dataclass(frozen=True)
+class _FalsifyJob:
+    """One navigator's search: its store key and what a worker process needs to run it."""
 
+    key: str
+    name: str
+    path: str
+    shield: str
+    size: int
+    guard_s: float | None
+    seed: int
+    max_steps: int
+    episodes: int
+
+
+def _falsify_job(ctx: CampaignContext, name: str, budget: tuple[int, float | None]
+                 ) -> _FalsifyJob:
     study = ctx.cfg.falsification
     fields = navigator_fields(name, ctx.root)
     episodes, guard_s = budget
     inputs = [fields["navigator_sha256"] or name, str(study.shield), episodes, guard_s,
               study.size, ctx.cfg.seed, ctx.cfg.max_steps]
+    return _FalsifyJob(ctx.meta_key("falsify", inputs), name, str(fields["navigator_path"]),
+                       str(study.shield), study.size, guard_s, ctx.cfg.seed,
+                       ctx.cfg.max_steps, episodes)
 
-    def compute() -> dict[str, Any]:
-        navigator = build_navigator(fields["navigator_path"], study.shield)
-        options = FalsifyOptions(max_steps=ctx.cfg.max_steps)
-        result = falsify(navigator, study.size, guard_s, seed=ctx.cfg.seed, options=options,
-                         budget_episodes=episodes)
-        # Wall time differs run to run; the evidence keeps only what the seed fixes.
-        found = {k: v for k, v in result.to_dict().items() if k != "elapsed_s"}
-        found["counterexamples"] = [_named(lay, name) for lay in found["counterexamples"]]
-        if isinstance(found.get("smallest"), dict):
-            found["smallest"] = _named(found["smallest"], name)
-        return {**found, "navigator": name, "shield": str(study.shield)}
 
-    return ctx.cached("falsify", inputs, compute)
+def _falsify_all(ctx: CampaignContext, jobs: list[_FalsifyJob]) -> list[dict[str, Any]]:
+    """Every job's result, from the store or computed; with several workers the missing
+    searches run side by side, one process each (each is fixed by its seed and episode
+    budget, so the result is the same however they are scheduled)."""
+    found = {job.key: ctx.store.get_meta(job.key) for job in jobs}
+    missing = [job for job in jobs if found[job.key] is None]
+    workers = min(ctx.cfg.workers, len(missing))
+    if workers > 1:
+        spawn = multiprocessing.get_context("spawn")  # no fork of a process holding torch
+        with ProcessPoolExecutor(workers, mp_context=spawn) as pool:
+            done = list(pool.map(falsify_job, missing))
+    else:
+        done = [falsify_job(job) for job in missing]
+    for job, result in zip(missing, done, strict=True):
+        ctx.store.put_meta(job.key, result)
+        found[job.key] = result
+    return [found[job.key] for job in jobs]
+
+
+def falsify_job(job: _FalsifyJob) -> dict[str, Any]:
+    """One navigator's minimal counterexamples (top level: a worker process runs it)."""
+    from assure.evaluation.build import build_navigator
+    from assure.scenarios.falsify import FalsifyOptions, falsify
+    navigator = build_navigator(job.path, job.shield)
+    result = falsify(navigator, job.size, job.guard_s, seed=job.seed,
+                     options=FalsifyOptions(max_steps=job.max_steps),
+                     budget_episodes=job.episodes)
+    # Wall time differs run to run; the evidence keeps only what the seed fixes.
+    found = {k: v for k, v in result.to_dict().items() if k != "elapsed_s"}
+    found["counterexamples"] = [_named(lay, job.name) for lay in found["counterexamples"]]
+    if isinstance(found.get("smallest"), dict):
+        found["smallest"] = _named(found["smallest"], job.name)
+    return {**found, "navigator": job.name, "shield": job.shield}
 
 
 def _named(layout: dict[str, Any], name: str) -> dict[str, Any]:

@@ -28,7 +28,8 @@ def test_the_second_attempt_is_judged_at_half_the_level(evidence, tmp_path):
     policy = evidence.parent / "policy.yaml"  # the test project's release policy
     first = run_gate(evidence, ledger=ledger, root=evidence.parent, policy=policy)
     assert first.attempt == 1 and _confidences(first) == {0.95}
-    again = run_gate(evidence, ledger=ledger, root=evidence.parent, policy=policy)  # the same: not a new one
+    # The same evidence again: not a new attempt.
+    again = run_gate(evidence, ledger=ledger, root=evidence.parent, policy=policy)
     assert again.attempt == 1
     other = tmp_path / "other"  # a re-roll: other results for the same candidate
     shutil.copytree(evidence, other)

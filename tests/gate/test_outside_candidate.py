@@ -11,6 +11,7 @@ import yaml
 
 from assure.campaign.run import run_campaign
 from assure.gate.decision import run_gate
+
 from .conftest import write_project
 
 
