@@ -16,6 +16,7 @@ from assure.campaign.config_base import (
     unique,
 )
 from assure.campaign.config_faults import FaultStudy
+from assure.campaign.config_rare import RareEventEntry
 from assure.campaign.risk_models import RiskDeclaration, ShieldItem, ShieldSpec, missing_message
 from assure.errors import InputError
 from assure.fileio import read_input_text
@@ -145,6 +146,8 @@ class Quick(Strict):
     """At most this many layouts of each suite."""
     distinct_train_limit: int = Field(200_000, ge=1)
     """At most this many regenerated training layouts per lesson."""
+    rare_episodes: Episodes = 200
+    """At most this many episodes for each rare-event estimate."""
 
 
 class CampaignConfig(Strict):
@@ -185,8 +188,16 @@ class CampaignConfig(Strict):
     """The release comparison with a baseline (assure gate --baseline)."""
     controls: Controls | None = Controls()
     """The null-policy controls (null: none; the release policy may require them)."""
+    rare_events: list[RareEventEntry] = []
+    """Failure probabilities to estimate by importance sampling (assure.campaign.config_rare)."""
     output: str = "reports/latest"
     quick: Quick = Quick()
+
+    @field_validator("rare_events")
+    @classmethod
+    def _rare_once(cls, v: list[RareEventEntry]) -> list[RareEventEntry]:
+        unique([e.identity for e in v], "estimate")
+        return v
 
     @model_validator(mode="after")
     def _consistent(self) -> CampaignConfig:
@@ -221,6 +232,8 @@ class CampaignConfig(Strict):
         if self.faults is not None:
             found += [(f"faults.shields.{j}", s.shield, s.risk)
                       for j, s in enumerate(self.faults.shields)]
+        found += [(f"rare_events.{i}", e.shield, "") for i, e in enumerate(self.rare_events)
+                  if e.shield is not None]
         return [(where, mode, risk) for where, mode, risk in found if mode.has("risk")]
 
     def risk_models(self) -> dict[str, str]:

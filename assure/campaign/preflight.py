@@ -29,6 +29,7 @@ def preflight(cfg: CampaignConfig, root: Path, out_dir: Path, backend: str | Non
     navigators, _ = available_navigators(cfg, root)
     for name, _ in navigators:
         _check_navigator(name, root)
+    _check_rare_navigators(cfg, root)
     _check_suites(cfg, root)
     _check_safety_files(cfg, root)
     from assure.campaign.training_logs import check_training_records
@@ -41,7 +42,9 @@ def campaign_inputs(cfg: CampaignConfig, root: Path) -> list[Path]:
     named = [*(e.file or e.generate for e in cfg.suites), cfg.coverage_suite, cfg.ffa,
              cfg.requirements, *cfg.distinctness_train,
              *(e.name for e in cfg.navigators if e.name not in BASELINES),
-             *(c.deployment for c in cfg.candidates)]
+             *(c.deployment for c in cfg.candidates),
+             *(e.navigator for e in cfg.rare_events
+               if not e.for_candidates and e.navigator not in BASELINES)]
     return [root / n for n in named if n]
 
 
@@ -75,6 +78,20 @@ def _check_navigator(name: str, root: Path) -> None:
 
     folder = root / name
     verify_files(folder, read_manifest(folder))  # a tampered policy: refused before any unit
+
+
+def _check_rare_navigators(cfg: CampaignConfig, root: Path) -> None:
+    """Every navigator a ``rare_events`` entry names exists (and loads), before any unit."""
+    from assure.navigators.registry import navigator_source
+
+    for i, entry in enumerate(cfg.rare_events):
+        if entry.for_candidates:
+            continue
+        if navigator_source(entry.navigator, root) is None:
+            raise InputError(f"rare_events.{i}: navigator {entry.navigator!r}: no baseline of "
+                             f"that name and no {root / entry.navigator}/manifest.json nor "
+                             ".onnx file; fix the name, or train it")
+        _check_navigator(entry.navigator, root)
 
 
 def _check_suites(cfg: CampaignConfig, root: Path) -> None:

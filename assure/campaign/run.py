@@ -18,6 +18,7 @@ from assure.campaign.context import CampaignContext
 from assure.campaign.equivalence import deployment_equivalence
 from assure.campaign.plan import declared_candidates, plan_units, with_candidates
 from assure.campaign.preflight import OUTPUTS, preflight
+from assure.campaign.rare_events import rare_events
 from assure.campaign.safety_case import write_safety_case
 from assure.campaign.store import ResultStore
 from assure.campaign.streams import Stream, on_stream, stream_record
@@ -110,7 +111,9 @@ def _run(
         distinct = analyses.distinctness(ctx, suites.prepared)
     with _phase(progress, "falsification"):
         falsify = analyses.falsification(ctx)
-    notes = (*plan_notes, *cover.notes, *distinct.notes, *falsify.notes)
+    with _phase(progress, "rare events"):
+        rare = rare_events(ctx)
+    notes = (*plan_notes, *cover.notes, *distinct.notes, *falsify.notes, *rare.notes)
     candidates = list(ctx.candidates)
     with _phase(progress, "equivalence"):
         equivalence = deployment_equivalence(ctx, candidates)
@@ -126,6 +129,7 @@ def _run(
         sources=provenance.sources(ctx),
         comparisons=ctx.cfg.comparisons.model_dump(mode="json"),
         equivalence=equivalence, stream=ctx.stream, environment=environment(),
+        rare_events=rare.value,
     )
     typed.save(ctx.out_dir / "results.json")
     results = typed.to_dict()

@@ -25,6 +25,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_shield_argument(p)
     p.add_argument("--assume", default=None, help="risk and route parts' model (as evaluate)")
     p.add_argument("--risk-delta", type=float, default=None, help="risk part's delta")
+    p.add_argument("--risk-fallback", choices=["least-risky", "halt"], default=None,
+                   help="risk part, when no move is under delta (default least-risky)")
     p.add_argument("--route-weight", type=float, default=None, help="route part's weight")
     p.add_argument("--size", type=int, required=True, help="square grid side")
     p.add_argument("--obstacles", type=int, required=True, help="obstacles per layout")
@@ -60,7 +62,7 @@ def _setting(args: argparse.Namespace) -> Setting:
     event_models(faults)  # refuses what cannot be weighted before anything flies
     event = FailureEvent.parse(args.event)
     shield = args.shield
-    risk = build_risk(shield, args.assume, args.risk_delta, None)
+    risk = build_risk(shield, args.assume, args.risk_delta, args.risk_fallback)
     navigator = build_navigator(args.navigator, shield, risk,
                                 build_route(shield, args.route_weight))
     return Setting(navigator, args.size, args.obstacles, faults, event, args.max_steps)

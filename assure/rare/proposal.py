@@ -71,9 +71,12 @@ class Mixture:
     def with_weights(self, weights: np.ndarray) -> Mixture:
         return Mixture(self.names, self.nominal, self.rates, weights / weights.sum())
 
-    def draw(self, rng: np.random.Generator, n: int) -> np.ndarray:
-        """(n, K) rates, one component per episode."""
-        return self.rates[rng.choice(len(self.rates), size=n, p=self.weights)]
+    def draw(self, uniforms: np.ndarray) -> np.ndarray:
+        """(n, K) rates, one component per episode, chosen by its uniform number in [0, 1)
+        (inverse of the components' cumulative probabilities)."""
+        cumulative = np.cumsum(self.weights)
+        picked = np.searchsorted(cumulative, uniforms * cumulative[-1], side="right")
+        return self.rates[np.minimum(picked, len(self.rates) - 1)]
 
     def log_ratios(self, events: np.ndarray, sites: np.ndarray) -> np.ndarray:
         """(n, m) log L_qj / L_p of each episode under each component."""

@@ -15,6 +15,7 @@ from assure.shield.faults import FaultSet
 from assure.world.actions import DEFAULT_MAX_STEPS
 from assure.world.batch import LayoutBatch
 from assure.world.sampling import LayoutStream, SamplerSpec
+from assure.world.streams import EpisodeStreams, run_seed
 
 
 @dataclass(frozen=True)
@@ -63,15 +64,20 @@ class WeightedBatch:
 
 class WeightedSampler:
     """Draws successive episodes of a setting: a stream of layouts from ``seed``, and
-    per chunk of BATCH the navigator's and the faults' random numbers, as
-    ``evaluate_config`` does (at the nominal proposal, the first ``run`` of n episodes is
-    exactly its n episodes)."""
+    episode ``i``'s random numbers (the navigator's and the faults') from the counter-based
+    streams of (``seed``, ``i``) (:mod:`assure.world.streams`), as ``evaluate_config``
+    draws them. So an episode does not depend on how the episodes are cut into batches or
+    calls of ``run``, and at the nominal proposal the first ``n`` episodes are exactly
+    ``evaluate_config``'s ``n``. Each episode's mixture component is drawn from a stream of
+    its own (keyed by ``seed`` and ``i`` too), so the episodes' own draws stay
+    ``evaluate_config``'s."""
 
     def __init__(self, setting: Setting, seed: int) -> None:
         self.setting = setting
         self.seed = seed
         self._stream = LayoutStream(
             SamplerSpec((setting.size, setting.size), setting.n_obstacles, seed))
+        self._pick_seed = run_seed("rare-component", seed)
 
     @property
     def n_drawn(self) -> int:
@@ -82,18 +88,19 @@ class WeightedSampler:
         parts = []
         while n > 0:
             m, offset = min(n, BATCH), self.n_drawn
-            parts.append(self._chunk(proposal, self._stream.take(m), offset))
+            parts.append(self._chunk(proposal, self._stream.take(m),
+                                     np.arange(offset, offset + m)))
             n -= m
         return WeightedBatch(*(np.concatenate(col) for col in zip(*parts, strict=True)))
 
     def _chunk(self, proposal: Mixture, layouts: LayoutBatch,
-               offset: int) -> tuple[np.ndarray, ...]:
+               index: np.ndarray) -> tuple[np.ndarray, ...]:
+        """Episodes ``index`` of the run, on ``layouts`` (theirs)."""
         s = self.setting
-        # The components come from a stream of their own: the episodes' own draws stay
-        # those of evaluate_config.
-        pick = np.random.default_rng([self.seed + offset, 2])
-        tilt = TiltedFaults(s.faults, proposal.draw(pick, len(layouts)))
-        columns = run_batch(s.navigator, layouts, seed=self.seed + offset,
+        uniforms = EpisodeStreams.of_run(self._pick_seed, index).at(0, "move").random(
+            len(index))
+        tilt = TiltedFaults(s.faults, proposal.draw(uniforms))
+        columns = run_batch(s.navigator, layouts, seed=self.seed, index=index,
                             max_steps=s.max_steps, disturbance=tilt)
         return (s.event.happened(columns), proposal.log_weight(tilt.events, tilt.sites),
                 tilt.events, tilt.sites)

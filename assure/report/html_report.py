@@ -11,7 +11,7 @@ import jinja2
 
 from assure.fileio import PACKAGE_INPUT, atomic_write_text
 from assure.gate.release_diff import ReleaseDiff
-from assure.report import coverage_view, plots, release_diff, seed_view, tables
+from assure.report import coverage_view, plots, rare_view, release_diff, seed_view, tables
 from assure.report.claims import claim_sentence
 from assure.report.drawings import argument_svg
 from assure.report.fault_plots import faults_section
@@ -73,6 +73,7 @@ def build_context(
         "shield": {"columns": tables.SHIELD_KEYS, "rows": tables.shield_rows(results),
                    "controls": tables.control_rows(results)},
         "faults": faults_section(results),
+        "rare_events": rare_view.rare_view(results.get("rare_events")),
         "coverage": coverage_view.coverage_view(_coverage(results.get("coverage"))),
         "counterexamples": coverage_view.counterexample_cards(results.get("falsification")),
         "falsification": results.get("falsification"),
@@ -159,7 +160,7 @@ def _commands(results: dict[str, Any]) -> dict[str, str]:
         (n for n in yamls if "campaign" in n), yamls[0] if yamls else "scenarios/campaign.yaml")
     campaign = f"assure run-campaign --config {config}" + (" --quick" if results.get("quick")
                                                            else "")
-    keys = ("tables", "boxplots", "training", "shield", "faults", "coverage",
+    keys = ("tables", "boxplots", "training", "shield", "faults", "rare_events", "coverage",
             "counterexamples", "distinctness", "evidence", "argument")
     out = dict.fromkeys(keys, campaign)
     out["report"] = "assure report --evidence DIR --out FILE"

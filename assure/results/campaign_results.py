@@ -15,6 +15,7 @@ from typing import Any
 from assure.errors import InputError
 from assure.fileio import atomic_write_json
 from assure.results.coverage import CoverageSection
+from assure.results.rare_section import RareEventsSection
 from assure.results.records import RunKind, RunRecord
 
 RESULTS_FORMAT = "assure-results/1"
@@ -56,6 +57,8 @@ class CampaignResults:
     environment: dict[str, Any] | None = None
     """The interpreter, platform and dependency versions that made every result
     (assure.environment); the gate refuses evidence from another environment than its own."""
+    rare_events: RareEventsSection | None = None
+    """Importance-sampled failure probabilities (the config's ``rare_events``); None: none."""
 
     def coverage_section(self) -> CoverageSection | None:
         """The coverage section, typed (None when the campaign had no coverage phase)."""
@@ -73,6 +76,7 @@ class CampaignResults:
             "sources": self.sources, "comparisons": self.comparisons,
             "equivalence": self.equivalence, "stream": self.stream,
             "environment": self.environment,
+            "rare_events": None if self.rare_events is None else self.rare_events.to_dict(),
         }
 
     @classmethod
@@ -99,7 +103,7 @@ class CampaignResults:
                    str(data.get("code_fingerprint", "")), data.get("sources"),
                    data.get("comparisons"), data.get("equivalence"), data.get("stream"),
                    data.get("environment") if isinstance(data.get("environment"), dict)
-                   else None)
+                   else None, _rare(data.get("rare_events"), where))
 
     def save(self, path: str | Path) -> None:
         """Write results.json atomically (a temp file renamed into place)."""
@@ -113,6 +117,10 @@ class CampaignResults:
         # Bounded and depth-checked: the gate and report --baseline read candidates' files.
         data = read_json(path, "results.json (from assure run-campaign)")
         return cls.from_dict(data, str(path))
+
+
+def _rare(section: Any, where: str) -> RareEventsSection | None:
+    return None if section is None else RareEventsSection.from_dict(section, where)
 
 
 def _check_format(marker: Any, where: str) -> None:

@@ -31,7 +31,8 @@ The release policy (issue 23) added, on purpose: per-run ``moves``, ``takeover_e
 and per-episode ``episode_optimal`` (and ``episode_takeovers`` behind rta), zero fallback
 counts behind shields without rta and the comparisons' ``metrics``; REQ-002 required and
 selecting by run kind (items now for every unshielded paper run, all no-evidence here),
-REQ-017, and their FFA links (so the requirements and FFA hashes).
+REQ-017, and their FFA links (so the requirements and FFA hashes). The rare-event
+estimates (issue 28) added results.json's ``rare_events`` (null: the fixture lists none).
 """
 
 import json
