@@ -90,6 +90,15 @@ falsification:            # minimal layouts on which each navigator fails
   budget_episodes: 600    # evaluated episodes per navigator: the same counterexamples anywhere
   budget_s: 240           # a wall-clock guard only; hitting it marks the phase incomplete
 
+rare_events:              # failure probabilities too rare for plain Monte Carlo (docs/rare.md)
+  # Importance-sampled from the campaign's seed, each the `assure estimate` command its
+  # record names: the candidates behind their deployed shield under sensor-miss 1e-3, and
+  # the planner behind mask+memory at 1e-4 (plain Monte Carlo needs 29,956 episodes without
+  # a failure to claim p < 1e-4). About 20 s in all; --quick cuts each to 200 episodes.
+  - {navigator: candidates, size: 16, obstacles: 24, fault: sensor-miss=0.001, episodes: 2000}
+  - {navigator: planner, shield: mask+memory, size: 16, obstacles: 24, fault: sensor-miss=0.0001,
+     episodes: 4000}
+
 quick:
   episodes: 50
   configurations: [[32, 64], [64, 256]]
@@ -98,3 +107,4 @@ quick:
   falsify_budget_s: 30
   suite_limit: 40
   distinct_train_limit: 200000
+  rare_episodes: 200      # at most this many episodes per rare-event estimate

@@ -220,7 +220,15 @@ class CampaignConfig(Strict):
             if name not in suites:
                 raise ValueError(f"faults.suites: {name!r} is not one of the campaign's "
                                  f"suites ({', '.join(sorted(suites)) or 'none'}); add it there")
-        self.risk_models()
+        models = self.risk_models()
+        for i, entry in enumerate(self.rare_events):
+            if entry.shield is not None and entry.shield.has("risk") and (
+                    str(entry.shield) not in models):
+                raise ValueError(f"rare_events.{i}: shield {entry.shield} has the risk part and "
+                                 "the campaign declares no model for it; declare one where a "
+                                 "candidate or a navigator's shields list names it, e.g. "
+                                 f'{{shield: {entry.shield}, assume: "wind=0.05", '
+                                 "risk_delta: 0.06}")
         return self
 
     def _declarations(self) -> list[tuple[str, ShieldMode, str]]:
@@ -232,8 +240,6 @@ class CampaignConfig(Strict):
         if self.faults is not None:
             found += [(f"faults.shields.{j}", s.shield, s.risk)
                       for j, s in enumerate(self.faults.shields)]
-        found += [(f"rare_events.{i}", e.shield, "") for i, e in enumerate(self.rare_events)
-                  if e.shield is not None]
         return [(where, mode, risk) for where, mode, risk in found if mode.has("risk")]
 
     def risk_models(self) -> dict[str, str]:

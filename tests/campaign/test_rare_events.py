@@ -1,0 +1,145 @@
+"""The campaign's rare-event phase: results.json's ``rare_events`` section holds exactly the
+figures of the ``assure estimate`` command each record names, a refusal on degenerate
+weights stays a refusal (in the results, the notes and the report), a resumed campaign
+re-runs no estimate, and ``--quick`` cuts the budgets."""
+
+from __future__ import annotations
+
+import json
+import shlex
+import shutil
+from pathlib import Path
+
+import jsonschema
+import pytest
+import yaml
+
+from assure.campaign.run import run_campaign
+from assure.errors import InputError
+from assure.results.campaign_results import CampaignResults
+from assure.results.rare_section import RareEstimateRecord, RareEventsSection
+
+SCHEMA = json.loads((Path(__file__).parents[2] / "docs" / "results.schema.json").read_text())
+
+OK = {"navigator": "planner", "shield": "mask+memory", "size": 16, "obstacles": 24,
+      "fault": "sensor-miss=0.001", "episodes": 600, "min_ess": 10}
+"""An estimate with a bound: 51 failures carry an ESS of 20 (seed 4, 200 steps)."""
+DEGENERATE = {**OK, "fault": "sensor-miss=0.002", "episodes": 300, "min_ess": 1000}
+"""The same kind of estimate held to an ESS it cannot reach: the estimator refuses."""
+CANDIDATES = {"navigator": "candidates", "size": 8, "obstacles": 4, "fault": "wind=0.05",
+              "episodes": 100}
+
+
+def _project(root: Path, policy: Path) -> Path:
+    root.mkdir(parents=True)
+    shutil.copytree(policy, root / "policies" / "tiny")
+    cfg = {"name": "rare", "seed": 4, "max_steps": 200, "chunk": 50,
+           "navigators": [{"name": "planner"}],
+           "candidates": [{"policy": "policies/tiny", "shield": "mask+rta"}],
+           "paper": {"episodes": 10, "configurations": [[8, 6]]}, "controls": None,
+           "rare_events": [OK, DEGENERATE, CANDIDATES],
+           "quick": {"episodes": 5, "rare_episodes": 50}, "output": "out"}
+    (root / "campaign.yaml").write_text(yaml.safe_dump(cfg))
+    return root / "campaign.yaml"
+
+
+@pytest.fixture(scope="module")
+def campaign(tmp_path_factory: pytest.TempPathFactory, mlp_policy: Path) -> Path:
+    config = _project(tmp_path_factory.mktemp("rare") / "project", mlp_policy)
+    run_campaign(config, out=config.parent / "out")
+    return config
+
+
+def _results(config: Path) -> dict:
+    return json.loads((config.parent / "out" / "results.json").read_text())
+
+
+def test_the_section_follows_the_schema_and_round_trips(campaign: Path) -> None:
+    results = _results(campaign)
+    jsonschema.validate(results, SCHEMA)
+    section = RareEventsSection.from_dict(results["rare_events"])
+    assert section.to_dict() == results["rare_events"]
+    assert CampaignResults.from_dict(results).to_dict() == results
+    props = SCHEMA["properties"]["rare_events"]["properties"]["estimates"]["items"]
+    assert set(props["properties"]) == set(props["required"]) == set(
+        RareEstimateRecord.__dataclass_fields__)
+    bad = {**results["rare_events"]["estimates"][0], "extra": 1}
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate({**results, "rare_events": {**results["rare_events"],
+                                                         "estimates": [bad]}}, SCHEMA)
+
+
+def test_entries_become_estimates_in_config_order(campaign: Path) -> None:
+    ok, refused, cand = RareEventsSection.from_dict(_results(campaign)["rare_events"]).estimates
+    assert [e.entry for e in (ok, refused, cand)] == [0, 1, 2]
+    assert (ok.navigator, ok.shield, ok.candidate, ok.seed, ok.budget) == (
+        "planner", "mask+memory", None, 4, 600)
+    assert ok.spent == 600 and ok.adapt_episodes == 120
+    assert ok.degenerate is None and ok.interval is not None and ok.upper is not None
+    assert ok.interval[0] < ok.estimate < ok.upper < ok.interval[1] and ok.ess >= 10
+    # The candidate behind its deployed shield, named as the campaign names it.
+    assert (cand.navigator, cand.candidate, cand.shield) == (
+        "policies/tiny", "policies/tiny@mask+rta", "mask+rta")
+
+
+def test_a_refusal_on_degenerate_weights_stays_a_refusal(campaign: Path) -> None:
+    results = _results(campaign)
+    refused = RareEventsSection.from_dict(results["rare_events"]).estimates[1]
+    assert refused.interval is None and refused.upper is None
+    assert refused.degenerate.startswith("weights degenerate")
+    assert refused.refused == "degenerate weights" and refused.failures > 0
+    assert any(n.startswith("rare_events.1: planner behind mask+memory under "
+                            "sensor-miss=0.002: no bound: weights degenerate")
+               for n in results["notes"])
+    html = (campaign.parent / "out" / "report.html").read_text(encoding="utf-8")
+    body = html.split('<section id="rare-events">')[1].split("</section>")[0]
+    assert "refused: degenerate weights" in body
+    assert body.count("<tr>") == 1 + 3 and "importance sampling over per-step fault" in body
+    # A record that claims a bound beside its refusal is refused on reading.
+    forged = {**results["rare_events"]["estimates"][1], "upper": 0.01, "interval": [0, 0.01]}
+    with pytest.raises(InputError, match="exactly when it was not refused"):
+        RareEstimateRecord.from_dict(forged)
+
+
+def test_the_figures_are_those_of_the_command_each_record_names(
+        campaign: Path, run_cli, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(campaign.parent)  # the commands run from the campaign's root
+    for record in _results(campaign)["rare_events"]["estimates"]:
+        got = run_cli(*shlex.split(record["command"])[1:], "--json")
+        assert got.code == (1 if record["degenerate"] else 0), got.err
+        direct = json.loads(got.out)
+        for key in ("navigator", "shield", "size", "seed"):
+            assert direct.pop(key) == record[key]
+        assert direct.pop("n_obstacles") == record["n_obstacles"]
+        direct.pop("method")
+        assert {k: record[k] for k in direct} == direct
+
+
+def test_a_resumed_campaign_re_runs_no_estimate(campaign: Path,
+                                                monkeypatch: pytest.MonkeyPatch) -> None:
+    before = _results(campaign)
+
+    def refuse(*_: object, **__: object) -> None:
+        raise AssertionError("a stored estimate was made again")
+
+    monkeypatch.setattr("assure.rare.estimate.estimate_rare", refuse)
+    outcome = run_campaign(campaign, out=campaign.parent / "out")
+    assert outcome.n_units_run == 0
+    assert outcome.results["rare_events"] == before["rare_events"]
+
+
+def test_quick_cuts_every_budget(campaign: Path) -> None:
+    outcome = run_campaign(campaign, quick=True, out=campaign.parent / "quick")
+    estimates = outcome.results["rare_events"]["estimates"]
+    assert [e["budget"] for e in estimates] == [50, 50, 50]
+    assert all(e["episodes"] + e["adapt_episodes"] == 50 for e in estimates)
+
+
+def test_a_campaign_without_rare_events_writes_null(tmp_path: Path) -> None:
+    config = tmp_path / "c.yaml"
+    config.write_text(yaml.safe_dump({"name": "none", "navigators": [{"name": "planner"}],
+                                      "paper": {"episodes": 4, "configurations": [[6, 2]]},
+                                      "output": "out"}))
+    outcome = run_campaign(config, out=tmp_path / "out")
+    assert outcome.results["rare_events"] is None
+    jsonschema.validate(outcome.results, SCHEMA)
