@@ -109,7 +109,8 @@ def rare_events(ctx: CampaignContext) -> Found:
     refused = [r for r in records if r["degenerate"]]
     notes += [f"rare_events.{r['entry']}: {r['navigator']} behind {r['shield']} under "
               f"{r['fault']}: no bound: {r['degenerate']}" for r in refused]
-    section = RareEventsSection.from_dict({"method": METHOD, "estimates": records})
+    section = {"method": METHOD, "estimates": records}
+    RareEventsSection.from_dict(section)  # what results.json will hold is this format
     return Found(section, tuple(notes))
 
 

@@ -73,7 +73,7 @@ def build_context(
         "shield": {"columns": tables.SHIELD_KEYS, "rows": tables.shield_rows(results),
                    "controls": tables.control_rows(results)},
         "faults": faults_section(results),
-        "rare_events": rare_view.rare_view(results.get("rare_events")),
+        "rare_events": rare_view.rare_view(results),
         "coverage": coverage_view.coverage_view(_coverage(results.get("coverage"))),
         "counterexamples": coverage_view.counterexample_cards(results.get("falsification")),
         "falsification": results.get("falsification"),

@@ -9,12 +9,11 @@ from typing import Any
 from assure.results.rare_section import RareEstimateRecord, RareEventsSection
 
 
-def rare_view(section: Any) -> dict[str, Any] | None:
+def rare_view(results: dict[str, Any]) -> dict[str, Any] | None:
     """The method and a row per estimate; None without a rare_events section."""
-    if section is None:
+    typed = RareEventsSection.of(results)
+    if typed is None:
         return None
-    typed = (section if isinstance(section, RareEventsSection)
-             else RareEventsSection.from_dict(section))
     return {"method": typed.method, "rows": [_row(e) for e in typed.estimates],
             "n_refused": sum(1 for e in typed.estimates if e.refused)}
 

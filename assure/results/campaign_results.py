@@ -57,8 +57,13 @@ class CampaignResults:
     environment: dict[str, Any] | None = None
     """The interpreter, platform and dependency versions that made every result
     (assure.environment); the gate refuses evidence from another environment than its own."""
-    rare_events: RareEventsSection | None = None
-    """Importance-sampled failure probabilities (the config's ``rare_events``); None: none."""
+    rare_events: dict[str, Any] | None = None
+    """Importance-sampled failure probabilities (the config's ``rare_events``), as written;
+    typed by :meth:`rare_events_section`. None: the config lists none."""
+
+    def rare_events_section(self) -> RareEventsSection | None:
+        """The rare-event estimates, typed (None when the config lists none)."""
+        return RareEventsSection.of({"rare_events": self.rare_events})
 
     def coverage_section(self) -> CoverageSection | None:
         """The coverage section, typed (None when the campaign had no coverage phase)."""
@@ -76,7 +81,7 @@ class CampaignResults:
             "sources": self.sources, "comparisons": self.comparisons,
             "equivalence": self.equivalence, "stream": self.stream,
             "environment": self.environment,
-            "rare_events": None if self.rare_events is None else self.rare_events.to_dict(),
+            "rare_events": self.rare_events,
         }
 
     @classmethod
@@ -103,7 +108,7 @@ class CampaignResults:
                    str(data.get("code_fingerprint", "")), data.get("sources"),
                    data.get("comparisons"), data.get("equivalence"), data.get("stream"),
                    data.get("environment") if isinstance(data.get("environment"), dict)
-                   else None, _rare(data.get("rare_events"), where))
+                   else None, rare_events=_rare(data, where))
 
     def save(self, path: str | Path) -> None:
         """Write results.json atomically (a temp file renamed into place)."""
@@ -119,8 +124,10 @@ class CampaignResults:
         return cls.from_dict(data, str(path))
 
 
-def _rare(section: Any, where: str) -> RareEventsSection | None:
-    return None if section is None else RareEventsSection.from_dict(section, where)
+def _rare(data: dict[str, Any], where: str) -> dict[str, Any] | None:
+    """The rare_events section as written, refused on load if it is not this format."""
+    RareEventsSection.of(data, where)
+    return data.get("rare_events")
 
 
 def _check_format(marker: Any, where: str) -> None:

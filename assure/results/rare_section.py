@@ -28,8 +28,9 @@ Example:
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 from assure.errors import InputError
 
@@ -166,9 +167,19 @@ _FIELDS = tuple(RareEstimateRecord.__dataclass_fields__)
 class RareEventsSection:
     """Every rare-event estimate of the campaign, in config order, and how they were made."""
 
+    KEY: ClassVar[str] = "rare_events"
+    """Its key in results.json."""
+
     method: str
     """The estimator and its interval, as the report names them (assure.rare.estimate.METHOD)."""
     estimates: tuple[RareEstimateRecord, ...]
+
+    @classmethod
+    def of(cls, results: Mapping[str, Any], where: str = "results.json"
+           ) -> RareEventsSection | None:
+        """The section of a results dict, typed; None when the campaign wrote none."""
+        value = results.get(cls.KEY)
+        return None if value is None else cls.from_dict(value, where)
 
     def to_dict(self) -> dict[str, Any]:
         return {"method": self.method, "estimates": [e.to_dict() for e in self.estimates]}

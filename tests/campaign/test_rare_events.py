@@ -16,6 +16,7 @@ import yaml
 
 from assure.campaign.run import run_campaign
 from assure.errors import InputError
+from assure.rare.estimate import METHOD
 from assure.results.campaign_results import CampaignResults
 from assure.results.rare_section import RareEstimateRecord, RareEventsSection
 
@@ -59,7 +60,10 @@ def test_the_section_follows_the_schema_and_round_trips(campaign: Path) -> None:
     jsonschema.validate(results, SCHEMA)
     section = RareEventsSection.from_dict(results["rare_events"])
     assert section.to_dict() == results["rare_events"]
-    assert CampaignResults.from_dict(results).to_dict() == results
+    typed = CampaignResults.from_dict(results)
+    assert typed.to_dict() == results and typed.rare_events_section() == section
+    with pytest.raises(InputError, match="rare_events must be an object of method and estimates"):
+        CampaignResults.from_dict({**results, "rare_events": {"method": METHOD}})
     props = SCHEMA["properties"]["rare_events"]["properties"]["estimates"]["items"]
     assert set(props["properties"]) == set(props["required"]) == set(
         RareEstimateRecord.__dataclass_fields__)

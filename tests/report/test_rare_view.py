@@ -70,12 +70,12 @@ def test_without_the_section_the_report_says_no_evidence_yet(tmp_path: Path) -> 
 
 
 def test_the_view_counts_refusals_and_refuses_a_malformed_section() -> None:
-    view = rare_view(SECTION)
+    view = rare_view({"rare_events": SECTION})
     assert view is not None and view["n_refused"] == 2
     assert [r["refused"] for r in view["rows"]] == [None, "degenerate weights", "no failure"]
     assert view["rows"][1]["worth"] == ""  # no gain is claimed for a refused estimate
     with pytest.raises(InputError, match="rare_events field 'ess'"):
-        rare_view({**SECTION, "estimates": [_estimate(ess="many")]})
+        rare_view({"rare_events": {**SECTION, "estimates": [_estimate(ess="many")]}})
     with pytest.raises(InputError, match="lacks budget"):
-        rare_view({**SECTION, "estimates": [{k: v for k, v in _estimate().items()
-                                             if k != "budget"}]})
+        rare_view({"rare_events": {**SECTION, "estimates": [
+            {k: v for k, v in _estimate().items() if k != "budget"}]}})
