@@ -106,9 +106,12 @@ def rare_events(ctx: CampaignContext) -> Found:
         return Found(None)
     jobs, notes = plan_jobs(ctx)
     records = [_estimate(ctx, job) for job in jobs]
-    refused = [r for r in records if r["degenerate"]]
-    notes += [f"rare_events.{r['entry']}: {r['navigator']} behind {r['shield']} under "
-              f"{r['fault']}: no bound: {r['degenerate']}" for r in refused]
+    for r in records:
+        if r["degenerate"]:  # the estimator's reason, with the campaign's key to raise
+            budget = "quick.rare_episodes" if ctx.quick else f"rare_events.{r['entry']}.episodes"
+            notes.append(f"rare_events.{r['entry']}: {r['navigator']} behind {r['shield']} "
+                         f"under {r['fault']}: no bound: "
+                         + r["degenerate"].replace("raise --episodes", f"raise {budget}"))
     section = {"method": METHOD, "estimates": records}
     RareEventsSection.from_dict(section)  # what results.json will hold is this format
     return Found(section, tuple(notes))

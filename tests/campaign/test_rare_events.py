@@ -92,9 +92,10 @@ def test_a_refusal_on_degenerate_weights_stays_a_refusal(campaign: Path) -> None
     assert refused.interval is None and refused.upper is None
     assert refused.degenerate.startswith("weights degenerate")
     assert refused.refused == "degenerate weights" and refused.failures > 0
-    assert any(n.startswith("rare_events.1: planner behind mask+memory under "
-                            "sensor-miss=0.002: no bound: weights degenerate")
-               for n in results["notes"])
+    (note,) = [n for n in results["notes"] if n.startswith("rare_events.1: ")]
+    assert note.startswith("rare_events.1: planner behind mask+memory under sensor-miss=0.002: "
+                           "no bound: weights degenerate")
+    assert "raise rare_events.1.episodes" in note  # the campaign's key, not the CLI's flag
     html = (campaign.parent / "out" / "report.html").read_text(encoding="utf-8")
     body = html.split('<section id="rare-events">')[1].split("</section>")[0]
     assert "refused: degenerate weights" in body
