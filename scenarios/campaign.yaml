@@ -94,7 +94,7 @@ rare_events:              # failure probabilities too rare for plain Monte Carlo
   # Importance-sampled from the campaign's seed, each the `assure estimate` command its
   # record names: the candidates behind their deployed shield under sensor-miss 1e-3, and
   # the planner behind mask+memory at 1e-4 (plain Monte Carlo needs 29,956 episodes without
-  # a failure to claim p < 1e-4). About 20 s in all; --quick cuts each to 200 episodes.
+  # a failure to claim p < 1e-4). 10 to 15 s in all; --quick cuts each to 200 episodes.
   - {navigator: candidates, size: 16, obstacles: 24, fault: sensor-miss=0.001, episodes: 2000}
   - {navigator: planner, shield: mask+memory, size: 16, obstacles: 24, fault: sensor-miss=0.0001,
      episodes: 4000}
