@@ -102,7 +102,7 @@ def test_resume_after_sigkill_loses_and_doubles_nothing(tmp_path):
     proc = subprocess.Popen([sys.executable, "-m", "assure", "run-campaign", "--config",
                              str(cfg), "--out", str(out), "--workers", "1"], env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 60
+    deadline = time.time() + 300  # a loaded machine imports and plans slowly
     while _units_in(out / "campaign.sqlite") < 3 and time.time() < deadline:
         time.sleep(0.05)
     os.kill(proc.pid, signal.SIGKILL)
