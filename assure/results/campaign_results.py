@@ -19,6 +19,7 @@ from assure.results.coverage import CoverageSection
 from assure.results.distinctness import DistinctnessSection
 from assure.results.equivalence import EquivalenceSection
 from assure.results.falsification import FalsificationSection
+from assure.results.rare_section import RareEventsSection
 from assure.results.records import RunKind, RunRecord
 from assure.results.training import TrainingSection
 
@@ -61,6 +62,9 @@ class CampaignResults:
     environment: dict[str, Any] | None = None
     """The interpreter, platform and dependency versions that made every result
     (assure.environment); the gate refuses evidence from another environment than its own."""
+    rare_events: dict[str, Any] | None = None
+    """Importance-sampled failure probabilities (the config's ``rare_events``), as written;
+    typed by :meth:`rare_events_section`. None: the config lists none."""
 
     where: str = field(default="results.json", compare=False)
     """The file read (named in refusals); not written."""
@@ -91,10 +95,15 @@ class CampaignResults:
         """The comparisons the config recorded (None in results written without)."""
         return ComparisonsSection.of(self._sections(), self.where)
 
+    def rare_events_section(self) -> RareEventsSection | None:
+        """The rare-event estimates (None when the config lists none)."""
+        return RareEventsSection.of(self._sections(), self.where)
+
     def _sections(self) -> dict[str, Any]:
         return {"coverage": self.coverage, "distinctness": self.distinctness,
                 "falsification": self.falsification, "training": self.training,
-                "equivalence": self.equivalence, "comparisons": self.comparisons}
+                "equivalence": self.equivalence, "comparisons": self.comparisons,
+                "rare_events": self.rare_events}
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -108,6 +117,7 @@ class CampaignResults:
             "sources": self.sources, "comparisons": self.comparisons,
             "equivalence": self.equivalence, "stream": self.stream,
             "environment": self.environment,
+            "rare_events": self.rare_events,
         }
 
     @classmethod
@@ -136,7 +146,7 @@ class CampaignResults:
                    str(data.get("code_fingerprint", "")), data.get("sources"),
                    data.get("comparisons"), data.get("equivalence"), data.get("stream"),
                    data.get("environment") if isinstance(data.get("environment"), dict)
-                   else None, where)
+                   else None, data.get("rare_events"), where)
 
     def save(self, path: str | Path) -> None:
         """Write results.json atomically (a temp file renamed into place)."""
@@ -153,7 +163,7 @@ class CampaignResults:
 
 
 SECTIONS = (CoverageSection, DistinctnessSection, FalsificationSection, TrainingSection,
-            EquivalenceSection, ComparisonsSection)
+            EquivalenceSection, ComparisonsSection, RareEventsSection)
 """The typed sections of results.json (assure.results), each under its ``KEY``."""
 
 

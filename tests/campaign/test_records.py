@@ -169,8 +169,8 @@ def test_every_section_round_trips_through_its_type(results):
     data = _sections(results)
     typed = CampaignResults.from_dict(data)
     for section in SECTIONS:
-        found = section.of(data)
-        assert found is not None and found.to_dict() == data[section.KEY], section.KEY
+        found = section.of(data)  # rare_events: none in the fixture (its own tests have one)
+        assert (None if found is None else found.to_dict()) == data[section.KEY], section.KEY
     fals = typed.falsification_section()
     assert fals is not None and fals.runs[0].navigator == "heuristic" and fals.complete
     assert typed.training_section().seed_names() == {"policies/seeds/p-1"}
