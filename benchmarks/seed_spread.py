@@ -9,7 +9,11 @@ collisions, then most successes). Choosing on the release stream's episodes (``-
 release``) would make the winner's luck part of the evidence: do not ship from it.
 
     .venv/bin/python benchmarks/seed_spread.py --name policies/ppo-lstm-16 \
-        runs/lstm16-s0 runs/lstm16-s1 runs/lstm16-s2 [--episodes 2000] [--json out.json]
+        runs/lstm16-s0 runs/lstm16-s1 runs/lstm16-s2 [--episodes 2000] [--json out.json] \
+        [--record]
+
+``--record`` (development stream only) writes the ranking into the best seed's manifest as
+its ``selection`` block (assure.training.selection), which the report's seed spread shows.
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ from training_quality import CAMPAIGN, campaign_rows, paper_best  # noqa: E402
 
 from assure.campaign.config import load_campaign  # noqa: E402
 from assure.campaign.streams import Stream, on_stream  # noqa: E402
+from assure.training.selection import RULE, record_selection, selection_block  # noqa: E402
 from assure.training.spread import column_spread  # noqa: E402
 from assure.training.spread import rank_key as seed_rank  # noqa: E402
 
@@ -49,7 +54,11 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=2000)
     parser.add_argument("--json", default=None)
     parser.add_argument("--stream", choices=[s.value for s in Stream], default="development")
+    parser.add_argument("--record", action="store_true",
+                        help="write the ranking into the best seed's manifest (selection)")
     args = parser.parse_args()
+    if args.record and args.stream != Stream.DEVELOPMENT.value:
+        parser.error("--record: a selection rests on the development stream only")
     torch.set_num_threads(1)
     cfg = on_stream(load_campaign(CAMPAIGN), Stream(args.stream))
     per_seed = {str(f): campaign_rows(cfg, args.name, f, "off", args.episodes)
@@ -73,6 +82,22 @@ def main() -> None:
                                                "stream": args.stream, "seed": cfg.seed,
                                                "seeds": per_seed, "spread": summary,
                                                "best": best}, indent=1), encoding="utf-8")
+    if args.record:
+        block = selection_block(
+            stream=args.stream, campaign_seed=cfg.seed, episodes=args.episodes, shield="off",
+            rule=RULE, command="python benchmarks/seed_spread.py " + " ".join(sys.argv[1:]),
+            configurations=cols, chosen=best,
+            candidates=[{"policy": f, "seed": _run_seed(Path(f)),
+                         "successes": [r["successes"] for r in rows],
+                         "collisions": [r["collisions"] for r in rows]}
+                        for f, rows in per_seed.items()])
+        record_selection(Path(best), block)
+        print(f"selection recorded in {Path(best) / 'manifest.json'}")
+
+
+def _run_seed(folder: Path) -> int | None:
+    seeds = json.loads((folder / "manifest.json").read_text(encoding="utf-8")).get("seeds")
+    return seeds.get("run") if isinstance(seeds, dict) else None
 
 
 if __name__ == "__main__":

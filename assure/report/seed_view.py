@@ -3,7 +3,10 @@
 A navigator the campaign lists with ``seed_of`` is another seed of a shipped policy; the
 campaign runs it unshielded on the paper configurations, and this view puts every seed's
 successes side by side with, per column, the mean, min, max and Student-t 95% interval
-(assure.training.spread), the paper's best, and which seed the ranking rule prefers.
+(assure.training.spread), the paper's best, and which seed the ranking rule prefers on
+these (release) runs. Beside it, the selection the shipped seed rests on: the ``selection``
+block of its manifest (assure.training.selection), figures of the development stream, or a
+note that the manifest records none.
 """
 
 from __future__ import annotations
@@ -11,8 +14,10 @@ from __future__ import annotations
 from typing import Any
 
 from assure.data import paper_tables
+from assure.errors import InputError
 from assure.report.tables import paper_config
 from assure.safety.criteria import run_key
+from assure.training.selection import check_selection
 from assure.training.spread import column_spread, rank_key, spread
 
 
@@ -59,7 +64,25 @@ def _spread(results: dict[str, Any], entry: dict[str, Any]) -> dict[str, Any] | 
         "shipped_is_best": best == entry["policy"],
         "min_meets_floor": all(c["min"] >= f for c, f in zip(stats["successes"], floor,
                                                               strict=True)),
+        "selection": selection_view(entry.get("manifest")),
     }
+
+
+def selection_view(manifest: Any) -> dict[str, Any]:
+    """The manifest's selection block for the report: ``state`` is "recorded" (with the
+    block's figures), "none" (no block) or "unreadable" (with the reason)."""
+    block = manifest.get("selection") if isinstance(manifest, dict) else None
+    if block is None:
+        return {"state": "none"}
+    try:
+        block = check_selection(block, "manifest")
+    except InputError as exc:
+        return {"state": "unreadable", "reason": str(exc)}
+    return {"state": "recorded", **{k: block[k] for k in (
+        "stream", "campaign_seed", "episodes", "shield", "rule", "command", "configurations")},
+        "candidates": [{"policy": c["policy"], "seed": c["seed"], "chosen": c["chosen"],
+                        "successes": c["successes"], "collisions": sum(c["collisions"])}
+                       for c in block["candidates"]]}
 
 
 def _paper_best(configs: list[str]) -> list[int]:

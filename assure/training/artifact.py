@@ -21,6 +21,7 @@ from assure.fileio import atomic_write_bytes, atomic_write_json, sha256_file
 from assure.inputs import read_json
 from assure.training import trust
 from assure.training.policy import ALGORITHMS, PolicyNavigator, build_policy
+from assure.training.selection import check_selection
 
 FORMAT = "assure-policy/1"
 """Manifest format id; a loader refuses any other."""
@@ -75,6 +76,11 @@ def read_manifest(folder: Path) -> dict[str, Any]:
         raise IntegrityError(f"{path}: files must list {WEIGHTS} with its sha256")
     trust.check_spaces(manifest, path)
     trust.check_network(manifest["algorithm"], manifest["network"], path)
+    if "selection" in manifest:
+        try:
+            check_selection(manifest["selection"], str(path))
+        except InputError as exc:
+            raise IntegrityError(str(exc)) from None
     return manifest
 
 

@@ -94,6 +94,9 @@ class Lesson:
     closing lesson, as ML-Agents' linear schedule lowers it towards the end of a run."""
     ent_coef: float | None = None
     """Entropy bonus during this lesson (None: the curriculum's)."""
+    stuck_ends: bool = False
+    """End an episode, as a failure, when the RTA's stuck monitor would take over
+    (assure.training.stuck): the policy learns to fly without the fallback."""
 
 
 @dataclass(frozen=True)
@@ -178,7 +181,7 @@ def _lesson(data: Any, where: str) -> Lesson:
     if not (isinstance(size, list) and len(size) == 2 and all(isinstance(s, int) for s in size)):
         raise InputError(f"{where}.size: must be [width, height]")
     unknown = set(data) - {"size", "n_obstacles", "steps", "max_steps", "families",
-                           "learning_rate", "ent_coef"}
+                           "learning_rate", "ent_coef", "stuck_ends"}
     if unknown:
         raise InputError(f"{where}: unknown key {sorted(unknown)[0]!r}")
     lesson = Lesson(
@@ -189,6 +192,7 @@ def _lesson(data: Any, where: str) -> Lesson:
         families=_families(data.get("families"), (size[0], size[1]), f"{where}.families"),
         learning_rate=_override(data, "learning_rate", where, low_open=True),
         ent_coef=_override(data, "ent_coef", where, low_open=False),
+        stuck_ends=_flag(data, "stuck_ends", where),
     )
     try:
         check_config(lesson.size, lesson.n_obstacles)
@@ -197,6 +201,14 @@ def _lesson(data: Any, where: str) -> Lesson:
     if lesson.steps < 1 or lesson.max_steps < 1:
         raise InputError(f"{where}: steps and max_steps must be at least 1")
     return lesson
+
+
+def _flag(data: dict[str, Any], key: str, where: str) -> bool:
+    """A lesson's true/false setting (absent: false)."""
+    value = data.get(key, False)
+    if not isinstance(value, bool):
+        raise InputError(f"{where}.{key}: must be true or false, got {value!r}")
+    return value
 
 
 def _override(data: dict[str, Any], key: str, where: str, low_open: bool) -> float | None:

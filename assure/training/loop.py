@@ -27,6 +27,7 @@ from assure.training.curriculum import END, EXTEND, decide
 from assure.training.log import TrainingLog
 from assure.training.masking import MaskedActorCriticPolicy, MaskedRecurrentActorCriticPolicy
 from assure.training.policy import policy_kwargs
+from assure.training.stuck import StuckEndsVecEnv
 from assure.world.vecenv import GridVecEnv
 
 VecEnv.register(GridVecEnv)  # SB3 checks isinstance(env, VecEnv); see assure.world.vecenv
@@ -104,8 +105,16 @@ def family_stream(lesson: Lesson, seed: int, index: int) -> Any:
 def set_lesson(env: GridVecEnv, lesson: Lesson, seed: int, index: int) -> np.ndarray:
     """Point the VecEnv at lesson ``index``'s layout streams; returns the fresh obs."""
     share = lesson.families.share if lesson.families is not None else 0.0
-    return env.set_lesson(lesson.size, lesson.n_obstacles, lesson_seed(seed, index),
-                          lesson.max_steps, family=family_stream(lesson, seed, index), share=share)
+    obs = env.set_lesson(lesson.size, lesson.n_obstacles, lesson_seed(seed, index),
+                         lesson.max_steps, family=family_stream(lesson, seed, index), share=share)
+    _stuck_flag(env, lesson)
+    return obs
+
+
+def _stuck_flag(env: GridVecEnv, lesson: Lesson) -> None:
+    """Whether the stuck monitor ends episodes in this lesson (only a StuckEndsVecEnv)."""
+    if isinstance(env, StuckEndsVecEnv):
+        env.stuck_ends = lesson.stuck_ends
 
 
 def build_model(options: TrainOptions, env: GridVecEnv) -> BaseAlgorithm:
@@ -236,6 +245,7 @@ class _LessonRun:
             "max_steps": self.lesson.max_steps,
             "start_step": self.start,
             "wall_time_s": round(wall, 1),
+            **({"stuck_ends": True} if self.lesson.stuck_ends else {}),
         }
 
 
@@ -325,10 +335,12 @@ def _build_env(options: TrainOptions, lesson: int, resume: Checkpoint | None) ->
     """The VecEnv on lesson ``lesson``'s streams; on resume, with every earlier draw recorded."""
     cur = options.curriculum
     first = cur.lessons[0]
-    env = GridVecEnv(
+    kind = StuckEndsVecEnv if any(ls.stuck_ends for ls in cur.lessons) else GridVecEnv
+    env = kind(
         cur.hyperparameters.n_envs, first.size, first.n_obstacles,
         lesson_seed(options.seed, 0), first.max_steps,
     )
+    _stuck_flag(env, first)
     if first.families is not None or lesson > 0:
         # The constructor's first draws were never stepped: record the lessons' own streams.
         env.lessons.clear()

@@ -119,7 +119,7 @@ def write_artifact(
         "rule": dict(vars(options.curriculum.rule)),
         "curriculum": result.lessons,
         "families": _families(options),
-        "reward": "the paper's (no shaping): training and evaluation alike",
+        "reward": _reward(options),
         "total_steps": int(result.env.total_steps),
         "seeds": {"run": options.seed, "lessons": [d["seed"] for d in training_set["lessons"]]},
         "init_from": start,
@@ -132,6 +132,16 @@ def write_artifact(
         "training_set": bound,
     }
     return write_manifest(folder, manifest)
+
+
+def _reward(options: TrainOptions) -> str:
+    """The manifest's account of the reward (and of where training episodes ended)."""
+    text = "the paper's (no shaping): training and evaluation alike"
+    stuck = [i for i, ls in enumerate(options.curriculum.lessons) if ls.stuck_ends]
+    if stuck:
+        text += (f"; in lessons {stuck} an episode also ended, as a failure, when the RTA's "
+                 "stuck monitor (default options) would take over (assure.training.stuck)")
+    return text
 
 
 def training_record(folder: Path) -> dict[str, Any]:

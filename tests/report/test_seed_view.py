@@ -63,3 +63,57 @@ def test_no_other_seed_no_spread() -> None:
     results = _results(BEST, {})
     results["training"][0].pop("seeds")
     assert seed_spreads(results) == []
+
+
+def _block(chosen: str = "policies/p") -> dict:
+    cands = [{"policy": "policies/p", "seed": 0, "successes": BEST, "collisions": [0] * 8},
+             {"policy": "policies/seeds/p-1", "seed": 1, "successes": BEST,
+              "collisions": [1] * 8}]
+    return {"stream": "development", "campaign_seed": 1000, "episodes": 2000, "shield": "off",
+            "rule": "rank_key", "command": "python benchmarks/seed_spread.py ...",
+            "configurations": CONFIGS,
+            "candidates": [{**c, "chosen": c["policy"] == chosen} for c in cands]}
+
+
+def test_the_development_stream_selection_of_the_manifest_is_shown() -> None:
+    results = _results(BEST, {"policies/seeds/p-1": BEST})
+    results["training"][0]["manifest"] = {"selection": _block()}
+    (view,) = seed_spreads(results)
+    sel = view["selection"]
+    assert sel["state"] == "recorded" and sel["stream"] == "development"
+    assert [c["chosen"] for c in sel["candidates"]] == [True, False]
+    assert [c["collisions"] for c in sel["candidates"]] == [0, 8]
+
+
+def test_no_selection_and_a_malformed_one_are_said_so() -> None:
+    results = _results(BEST, {"policies/seeds/p-1": BEST})
+    assert seed_spreads(results)[0]["selection"] == {"state": "none"}
+    bad = _block()
+    bad["stream"] = "release"
+    results["training"][0]["manifest"] = {"selection": bad}
+    sel = seed_spreads(results)[0]["selection"]
+    assert sel["state"] == "unreadable" and "selection.stream" in sel["reason"]
+
+
+def test_the_report_renders_the_selection_beside_the_spread(tmp_path) -> None:
+    from assure.report import render_report
+    from assure.results import RESULTS_FORMAT
+    from assure.safety import (
+        check_requirements,
+        default_ffa_path,
+        default_requirements_path,
+        load_ffa,
+        load_requirements,
+    )
+
+    results = _results(BEST, {"policies/seeds/p-1": BEST})
+    results["training"][0]["manifest"] = {"selection": _block()}
+    results.update({"format": RESULTS_FORMAT, "campaign": "t", "faults": [],
+                    "distinctness": None, "inputs": {}, "code_version": "test"})
+    reqs = load_requirements(default_requirements_path())
+    out = tmp_path / "report.html"
+    render_report(results, check_requirements(reqs, results), load_ffa(default_ffa_path()),
+                  reqs, out)
+    html = out.read_text(encoding="utf-8")
+    assert "How the shipped seed was chosen: on the <b>development</b> stream" in html
+    assert "policies/p (seed 0), <b>chosen</b>" in html
