@@ -18,7 +18,7 @@ release suite uses 2026). Moves are sampled, as the campaign does, with per-run 
 
     .venv/bin/python benchmarks/dev_quality.py --policy policies/ppo-lstm-16 \
         [--shields off,mask,mask+rta] [--variant window=24,max_visits=3 --variant ...] \
-        [--episodes 2000] [--configs 32/256,64/512] [--json out.json]
+        [--episodes 2000] [--configs 32/256,64/512 | --no-paper] [--json out.json]
 """
 
 from __future__ import annotations
@@ -127,10 +127,12 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=2000)
     parser.add_argument("--configs", default=None, help="e.g. 32/256,64/512 (default: all eight)")
     parser.add_argument("--no-edge", action="store_true", help="skip the edge-case suite")
+    parser.add_argument("--no-paper", action="store_true",
+                        help="skip the paper configurations (the suite's copy only)")
     parser.add_argument("--json", default=None)
     args = parser.parse_args()
     torch.set_num_threads(1)
-    configs = CONFIGS if not args.configs else tuple(
+    configs = () if args.no_paper else CONFIGS if not args.configs else tuple(
         tuple(int(x) for x in c.split("/")) for c in args.configs.split(","))
     edge = [] if args.no_edge else dev_edge_layouts()
     out, t0 = [], time.time()
