@@ -60,7 +60,7 @@ def _spread(results: dict[str, Any], entry: TrainingRecord) -> dict[str, Any] | 
         "shipped_is_best": best == entry.policy,
         "min_meets_floor": all(c["min"] >= f for c, f in zip(stats["successes"], floor,
                                                               strict=True)),
-        "selection": selection_view(entry.get("manifest")),
+        "selection": selection_view(entry.manifest),
     }
 
 
