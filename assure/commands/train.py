@@ -156,6 +156,9 @@ def _resumed_options(header: dict[str, Any], where: str) -> Any:
     except (KeyError, TypeError, ValueError, AttributeError) as exc:
         raise InputError(f"{where}: field 'options' cannot be read ({type(exc).__name__}: "
                          f"{exc}); the checkpoint is damaged: start afresh") from None
+    except InputError as exc:  # the curriculum it holds: named by its source, not the file
+        raise InputError(f"{where}: field 'options' cannot be read ({exc}); the checkpoint "
+                         "is damaged: start afresh") from None
     if options.algo not in ("ppo", "ppo-lstm"):
         raise InputError(f"{where}: options.algo {options.algo!r} is not ppo or ppo-lstm")
     for value, what in ((options.seed, "seed"), (options.memory, "memory")):

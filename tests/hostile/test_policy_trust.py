@@ -119,3 +119,53 @@ def test_sign_policy_cli(run_cli, policy: Path, tmp_path: Path, monkeypatch) -> 
 
 def test_check_finite_passes_finite_tensors() -> None:
     trust.check_finite({"w": th.ones(3), "i": th.tensor([1, 2])}, Path("p"))
+
+
+def _retype_weight(folder: Path, dtype: th.dtype, value: float | None = None) -> str:
+    """The first float weight stored as ``dtype`` (holding ``value`` at [0] if given), the
+    manifest re-hashed as an attacker would; returns the tensor's name."""
+    tensors = load_file(str(folder / WEIGHTS))
+    name = sorted(k for k, v in tensors.items() if v.is_floating_point())[0]
+    tensor = tensors[name].to(dtype).clone()
+    if value is not None:
+        tensor.view(-1)[0] = value
+    tensors[name] = tensor
+    save_file(tensors, str(folder / WEIGHTS))
+    _edit_manifest(folder)
+    return name
+
+
+def test_float64_weights_beyond_float32_are_refused_after_the_cast(policy: Path) -> None:
+    # 1e39 is finite as float64 (the stored dtype) and inf as float32 (the running one).
+    name = _retype_weight(policy, th.float64, 1e39)
+    with pytest.raises(IntegrityError, match=rf"{name}.*NaN or infinite values \(as "
+                                             r"torch.float32\)"):
+        load_navigator(policy)
+
+
+def test_float64_weights_within_float32_still_load(policy: Path) -> None:
+    _retype_weight(policy, th.float64, 0.5)
+    load_navigator(policy)
+
+
+@pytest.mark.parametrize("dtype", [th.int8, th.bool, th.float16])
+def test_weights_of_a_dtype_that_would_be_cast_silently_are_refused(
+        policy: Path, dtype: th.dtype) -> None:
+    name = _retype_weight(policy, dtype)
+    with pytest.raises(IntegrityError, match=rf"{name}.*stored as {dtype}, not float32"):
+        load_navigator(policy)
+
+
+@pytest.mark.parametrize(("dtype", "value", "needle"), [
+    (th.float64, 1e39, "NaN or infinite"), (th.float16, None, "stored as torch.float16")])
+def test_weight_refusals_through_the_cli_are_one_line(
+        run_cli, policy: Path, tmp_path: Path, dtype, value, needle) -> None:
+    _retype_weight(policy, dtype, value)
+    before = {p.name: p.read_bytes() for p in policy.iterdir()}
+    records = tmp_path / "records.jsonl"
+    res = run_cli("evaluate", "--navigator", str(policy), "--size", "8", "--obstacles", "4",
+                  "--episodes", "4", "--records", str(records))
+    assert res.code == 2 and res.err.count("\n") == 1 and needle in res.err, res.err
+    assert str(policy) in res.err and "Traceback" not in res.err
+    assert not records.exists()
+    assert {p.name: p.read_bytes() for p in policy.iterdir()} == before  # input intact

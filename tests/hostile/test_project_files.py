@@ -38,6 +38,80 @@ def test_a_damaged_state_is_one_line(run_cli, tmp_path: Path, state, needle) -> 
     assert res.code == 2 and needle in res.err and res.err.count("\n") == 1, res.err
 
 
+def _one_line_refusal(res, needle: str) -> None:
+    assert res.code == 2, (res.code, res.err)
+    assert res.err.count("\n") == 1 and res.err.startswith("assure: error: "), res.err
+    assert needle in res.err and "Traceback" not in res.err, res.err
+
+
+def _snapshot(folder: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*"))
+            if p.is_file() and not p.is_symlink()}
+
+
+def test_a_state_linked_to_dev_zero_is_refused_without_reading(run_cli, tmp_path) -> None:
+    _state(tmp_path).symlink_to("/dev/zero")
+    res = run_cli("train", "--resume", str(tmp_path / "run"))
+    _one_line_refusal(res, "state.json")
+    assert (tmp_path / "run" / "checkpoint" / "state.json").is_symlink()  # left as it was
+
+
+def _valid_state() -> dict:
+    """What a checkpoint's state.json holds, every field a resume reads present and valid."""
+    from assure.training.checkpoint import FORMAT
+    from assure.training.loop import TrainOptions
+    from tests.conftest import TINY
+
+    options = TrainOptions("ppo-lstm", TINY, memory=4, seed=3)
+    return {"format": FORMAT, "options": options.to_meta(), "command": "tests",
+            "eval_episodes": 0, "lesson": 0, "num_timesteps": 0, "total_steps": 0,
+            "draws": [], "log": [], "summaries": [], "elapsed_s": 0.0, "param_groups": []}
+
+
+def _write_checkpoint(tmp_path: Path, state: dict) -> Path:
+    from safetensors.torch import save
+
+    from assure.training.checkpoint import TENSORS
+
+    _state(tmp_path).write_text(json.dumps(state))
+    (tmp_path / "run" / "checkpoint" / TENSORS).write_bytes(save({}))
+    return tmp_path / "run"
+
+
+@pytest.mark.parametrize(("change", "needle"), [
+    ({"options": None}, "field 'options' is missing"),
+    ({"eval_episodes": None}, "field 'eval_episodes' is missing"),
+    ({"options": [1]}, "field 'options' is a list"),
+    ({"options.seed": -1}, "options.seed -1"),
+    ({"options.seed": 2**64}, f"options.seed {2**64}"),
+    ({"options.seed": "7"}, "options.seed '7' is not a whole number"),
+    ({"options.memory": 10**7}, "options.memory 10000000"),
+    ({"options.memory": 0}, "options.memory 0"),
+    ({"eval_episodes": 10**9}, "eval_episodes 1000000000"),
+    ({"eval_episodes": -1}, "field 'eval_episodes' is -1, below 0"),
+    ({"options.time_budget_s": float("inf")}, "options.time_budget_s inf"),
+    ({"options.algo": "dqn"}, "options.algo 'dqn'"),
+    ({"options.curriculum": 5}, "field 'options' cannot be read"),
+])
+def test_a_state_a_resume_could_not_use_is_refused_before_training(
+        run_cli, tmp_path: Path, change: dict, needle: str) -> None:
+    state = _valid_state()
+    for key, value in change.items():
+        holder, field = (state["options"], key[8:]) if key.startswith("options.") else \
+            (state, key)
+        if value is None:
+            del holder[field]
+        else:
+            holder[field] = value
+    run = _write_checkpoint(tmp_path, state)
+    before = _snapshot(tmp_path)
+    res = run_cli("train", "--resume", str(run), "--no-progress")
+    _one_line_refusal(res, needle)
+    assert "state.json" in res.err
+    assert _snapshot(tmp_path) == before  # no staging folder, no policy, the checkpoint kept
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]
+
+
 @pytest.mark.parametrize("log", [{"windows": 5}, [1, 2], [{"steps": [1]}]])
 def test_a_training_log_that_is_not_windows_is_refused(tmp_path: Path, log) -> None:
     (tmp_path / "training_log.json").write_text(json.dumps(log))
