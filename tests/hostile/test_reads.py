@@ -102,3 +102,22 @@ def test_an_empty_suite_is_refused_by_evaluate(run_cli, tmp_path: Path) -> None:
     path.write_text('{"layouts": []}')
     assert "holds no layouts" in _one_line(run_cli("evaluate", "--navigator", "heuristic",
                                                    "--suite", str(path)))
+
+
+@pytest.mark.parametrize("size", [[1, 256], [256, 1], [1, 2]])
+def test_a_grid_side_of_1_is_refused_naming_file_and_field(run_cli, tmp_path: Path,
+                                                          size: list[int]) -> None:
+    layout = {"size": size, "obstacles": [], "start": [0, 0],
+              "goal": [0, 1] if size[0] == 1 else [1, 0]}
+    path = tmp_path / "thin.json"
+    path.write_text(json.dumps(layout))
+    suite = tmp_path / "suite.json"
+    suite.write_text(json.dumps({"layouts": [LAYOUT, layout]}))
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    needle = f"field 'size' {size} must be at least 2"
+    assert f"{path}: {needle}" in _one_line(run_cli("layout", "check", str(path)))
+    assert f"{suite}: layout 1: {needle}" in _one_line(run_cli("layout", "check", str(suite)))
+    records = tmp_path / "records.jsonl"
+    assert needle in _one_line(run_cli("evaluate", "--navigator", "heuristic", "--suite",
+                                       str(suite), "--records", str(records)))
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before  # nothing written

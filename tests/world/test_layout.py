@@ -42,6 +42,8 @@ def test_blocked_grid_is_indexed_x_then_y():
         ({"obstacles": [[1, 1], [1, 1]]}, "obstacles[1]"),
         ({"obstacles": [[9, 9]]}, "obstacles[0]"),
         ({"size": [0, 4]}, "size"),
+        ({"size": [1, 256]}, "size"),  # a grid side of 1: refused (docs/limits.md: 2..256)
+        ({"size": [256, 1]}, "size"),
         ({"size": "5x4"}, "size"),
         ({"start": [0.5, 0]}, "start"),
         ({"start": [True, 0]}, "start"),
