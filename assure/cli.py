@@ -81,6 +81,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point: returns the exit code (0 ok, 1 a check failed, 2 bad input)."""
+    before = _torch_cache_folders()
     try:
         return _main(argv)
     except KeyboardInterrupt:  # here only before the handlers below exist (imports)
@@ -88,6 +89,43 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_INTERRUPTED
     except BrokenPipeError:
         return _broken_pipe()
+    finally:
+        _remove_new_empty(before)
+
+
+TORCH_CACHE_PREFIX = "torchinductor_"
+"""Importing torch's optimisers imports torch._dynamo, which makes an (empty, for assure:
+nothing is compiled) ``$TMPDIR/torchinductor_<user>`` folder: a command leaves none behind."""
+
+
+def _torch_cache_folders(first: bool = True) -> set[str] | None:
+    """The torch cache folders in $TMPDIR now (None: $TMPDIR cannot be listed, or, at the
+    ``first`` look, the folder is chosen by $TORCHINDUCTOR_CACHE_DIR: left alone; torch
+    sets that variable itself once it has made its folder)."""
+    if first and "TORCHINDUCTOR_CACHE_DIR" in os.environ:
+        return None
+    import tempfile
+
+    try:
+        return {e.name for e in os.scandir(tempfile.gettempdir())
+                if e.name.startswith(TORCH_CACHE_PREFIX)}
+    except OSError:
+        return None
+
+
+def _remove_new_empty(before: set[str] | None) -> None:
+    """Remove each torch cache folder the command made that is still empty (a folder that
+    was there before, or that holds anything, is kept: rmdir refuses a non-empty one)."""
+    after = _torch_cache_folders(first=False) if before is not None else None
+    if before is None or after is None:
+        return
+    import tempfile
+
+    for name in sorted(after - before):
+        try:
+            os.rmdir(os.path.join(tempfile.gettempdir(), name))
+        except OSError:
+            pass  # not empty, or gone: either way nothing of the user's is touched
 
 
 def _main(argv: Sequence[str] | None) -> int:
