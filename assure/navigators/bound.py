@@ -40,26 +40,33 @@ class CallTimeout(BaseException):
     A BaseException, so a plugin's own ``except Exception`` does not swallow it."""
 
 
+_IDLE: tuple[int, float, Callable[[], Any] | None] = (0, math.inf, None)
+
+
 class _Watchdog:
-    """The per-process thread that stops a call once its deadline has passed."""
+    """The per-process thread that stops a call once its deadline has passed.
+
+    ``current`` is the running call's (token, deadline, cancel), set and read as one tuple
+    (one store: the thread never sees half of a call's bookkeeping); ``fired_for`` the token
+    of the call it last stopped. A stop meant for a call that has since ended is ignored."""
 
     def __init__(self) -> None:
         self.pid = os.getpid()
-        self.deadline = math.inf
-        self.cancel: Callable[[], Any] | None = None
-        self.fired = False
+        self.current = _IDLE
+        self.fired_for = -1
+        self.tokens = 0
         self.main = threading.main_thread().ident
         threading.Thread(target=self._watch, name="assure-call-bound", daemon=True).start()
 
     def _watch(self) -> None:
         while True:
             time.sleep(POLL_S)
-            if time.monotonic() > self.deadline:
-                self.fired = True
-                self._stop()
+            token, deadline, cancel = self.current
+            if time.monotonic() > deadline:
+                self.fired_for = token
+                self._stop(cancel)
 
-    def _stop(self) -> None:
-        cancel = self.cancel
+    def _stop(self, cancel: Callable[[], Any] | None) -> None:
         if cancel is not None:
             try:
                 cancel()
@@ -76,7 +83,16 @@ a real Ctrl-C has come."""
 
 
 def _on_alarm(signum: int, frame: Any) -> None:
-    if _watchdog is not None and _watchdog.fired and _watchdog.deadline < math.inf:
+    """Raise CallTimeout into the foreign code of the call that ran out of time.
+
+    Not in call_bounded's own frame (its bookkeeping after the call returned: a graph that
+    onnxruntime stopped comes back there, and the alarm sent with the stop must not escape
+    its except and finally clauses as a traceback), nor for a call that has ended."""
+    dog = _watchdog
+    if dog is None or frame is not None and frame.f_code is call_bounded.__code__:
+        return
+    token, deadline, _ = dog.current
+    if dog.fired_for == token and deadline < math.inf:
         raise CallTimeout
 
 
@@ -135,14 +151,20 @@ def call_bounded(what: str, fn: Callable[..., T], *args: Any,
     ``KeyboardInterrupt`` the user did not send, and running out of time become a
     ForeignFailure."""
     dog = _armed()
-    outer = (dog.deadline, dog.cancel)
+    outer = dog.current
     bound = call_bound()
-    dog.deadline, dog.cancel, dog.fired = time.monotonic() + bound, cancel, False
+    dog.tokens += 1
+    token = dog.tokens
+    late = (f"{what}: still running after {bound:g} s, the bound of one navigator call "
+            "(docs/limits.md); make it return sooner")
     try:
-        return fn(*args)
+        try:
+            dog.current = (token, time.monotonic() + bound, cancel)
+            return fn(*args)
+        finally:
+            dog.current = outer  # one store: from here on no stop is meant for this call
     except CallTimeout:
-        raise ForeignFailure(f"{what}: still running after {bound:g} s, the bound of one "
-                             "navigator call (docs/limits.md); make it return sooner") from None
+        raise ForeignFailure(late) from None
     except SystemExit as exc:
         raise ForeignFailure(f"{what}: raised SystemExit({exc.code!r}) (foreign code may not "
                              "end the process); raise an exception instead") from None
@@ -152,11 +174,6 @@ def call_bounded(what: str, fn: Callable[..., T], *args: Any,
         raise ForeignFailure(f"{what}: raised KeyboardInterrupt without a Ctrl-C; raise an "
                              "exception instead") from None
     except Exception:
-        if dog.fired:  # onnxruntime's error on terminate: the bound stopped it
-            raise ForeignFailure(f"{what}: still running after {bound:g} s, the bound of one "
-                                 "navigator call (docs/limits.md); make it return "
-                                 "sooner") from None
+        if dog.fired_for == token:  # onnxruntime's error on terminate: the bound stopped it
+            raise ForeignFailure(late) from None
         raise
-    finally:
-        dog.deadline, dog.cancel = outer
-        dog.fired = False

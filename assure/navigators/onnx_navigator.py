@@ -48,6 +48,7 @@ class OnnxNavigator(Navigator):
         import onnxruntime
 
         self.run_options = onnxruntime.RunOptions()
+        self.run_options.log_severity_level = 4
 
     def cancel(self) -> None:
         """Stop the graph running now (the time bound of assure.navigators.bound): a
@@ -96,6 +97,7 @@ def load_onnx_navigator(path: str | Path) -> OnnxNavigator:
     _check_sidecar(path, sha256)
     options = ort.SessionOptions()
     options.intra_op_num_threads = options.inter_op_num_threads = 1
+    options.log_severity_level = 4
     try:
         session = ort.InferenceSession(data, options, providers=["CPUExecutionProvider"])
     except Exception as exc:  # onnxruntime's own errors: the graph does not run
@@ -111,7 +113,9 @@ def _modules(path: Path) -> tuple[Any, Any]:
     except ImportError:
         raise InputError(f"--navigator {path}: onnx and onnxruntime are not installed; "
                          f"{fmt.INSTALL}") from None
-    onnxruntime.set_default_logger_severity(3)  # its C warnings would break the one line
+    # Its C log lines would break the one line: warnings (an unused initializer) and errors
+    # too (a graph stopped by the time bound logs one as it raises; the raise is reported).
+    onnxruntime.set_default_logger_severity(4)
     return onnx, onnxruntime
 
 

@@ -118,3 +118,14 @@ class Scripted(Uniform):
         elif kind == "interrupt":
             raise KeyboardInterrupt
         return probs, state
+
+
+class TorchWarner(NaNRows):
+    """Builds a torch module that warns from inside torch (an LSTM of one layer with
+    dropout: a UserWarning of torch.nn.modules.rnn), then breaks the contract after the
+    probe: the one-line error must stay one line."""
+
+    def __init__(self) -> None:
+        import torch
+
+        self.net = torch.nn.LSTM(4, 4, num_layers=1, dropout=0.5)

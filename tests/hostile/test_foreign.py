@@ -83,3 +83,22 @@ def test_an_honest_plugin_still_runs(run_cli) -> None:
     res = run_cli("evaluate", "--navigator", "foreign_navigators:Uniform", *EVAL, "--json")
     assert res.code == 0, res.err
     assert json.loads(res.out)["episodes"] == 20
+
+
+def test_torch_warnings_add_no_line_to_the_error(tmp_path: Path) -> None:
+    # In a process of its own (what reaches fd 2 is what a user sees): a plugin whose
+    # construction makes torch warn (torch.nn.modules.rnn), then fails the run, under
+    # PYTHONWARNINGS=always as a user's shell may have it (issue 29 item 30).
+    import os
+    import subprocess
+    import sys
+
+    root, hostile = Path(__file__).parents[2], Path(__file__).parent
+    env = {**os.environ, "PYTHONWARNINGS": "always", "PYTHONPATH": f"{root}:{hostile}"}
+    res = subprocess.run([sys.executable, "-m", "assure", "evaluate", "--navigator",
+                          "foreign_navigators:TorchWarner", *EVAL], cwd=tmp_path, env=env,
+                         capture_output=True, text=True, timeout=300, check=False)
+    assert res.returncode == 2, res.stderr
+    assert res.stderr.count("\n") == 1 and "(rows): row 0 holds [nan" in res.stderr, \
+        res.stderr
+    assert list(tmp_path.iterdir()) == []
