@@ -14,6 +14,7 @@ accidents and hostile models, not a sandbox: a plugin is code running in this pr
 
 from __future__ import annotations
 
+import _signal
 import math
 import os
 import signal
@@ -101,8 +102,10 @@ def _armed() -> _Watchdog:
     global _watchdog
     if _watchdog is None or _watchdog.pid != os.getpid():
         _watchdog = _Watchdog()
+    # _signal's getsignal: the same handler, without signal's enum conversion (which was
+    # the largest part of the guard's cost per step); installed only where none is yet.
     if threading.current_thread() is threading.main_thread() and \
-            signal.getsignal(signal.SIGALRM) in (signal.SIG_DFL, _on_alarm):
+            _signal.getsignal(signal.SIGALRM) == signal.SIG_DFL:
         signal.signal(signal.SIGALRM, _on_alarm)
     return _watchdog
 
