@@ -11,10 +11,10 @@ root: ..
 
 requirements:             # judged with these, whatever the campaign config names
   path: assure/data/requirements.yaml
-  sha256: eb02bf314c1d02e3191d6194b437d572e6799ce5d12a798cda1100ac7ade7935
+  sha256: bb5726b2b953d63847d0a403ee3eaf33dc1d1771d054e448cd45e966d4396eb3
 ffa:
   path: assure/data/ffa.yaml
-  sha256: d2ce8783a2b149f5226989f81b83ea566b675b1baa3a85460c899699e200a4d2
+  sha256: 52b18aee951911917437470ded750572390b25b81b71b946db7c625fec128ac0
 
 # Requirements that must hold (each also `required: true` in the pinned file): the paper's
 # REQ-001, the navigator on its own (REQ-002), success and halting behind the shield

@@ -59,7 +59,7 @@ functions:
         mitigations:
           - the platform's independent collision avoidance system
           - fault-model testing with obstacle-sensor false negatives (sensor-miss)
-        requirements: [REQ-007, REQ-011]
+        requirements: [REQ-007, REQ-011, REQ-018]
       - id: FFA-SO-2
         guideword: provided when not required
         deviation: An obstacle is reported where there is none (phantom obstacle).

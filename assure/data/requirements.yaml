@@ -639,3 +639,45 @@ requirements:
         require_suites: [paper-32-256]
         min_trials: 400
         max_upper: 0.5
+
+  - id: REQ-018
+    statement: >-
+      With obstacle-sensor false negatives of probability 0.001 per reading, the recommender
+      behind its deployed shield shall keep the per-episode collision probability on 16x16
+      layouts with 24 obstacles at or below 3e-3, shown by the one-sided 95% upper bound of
+      an importance-sampled estimate.
+    rationale: >-
+      A missed obstacle (FFA-SO-1) defeats the shield's mask (A-SENSING). REQ-007 bounds the
+      damage at miss rates of 1% and more, where plain Monte Carlo sees collisions in
+      minutes; at a rate of 1e-3 the residual risk is near 1e-3 per episode, which plain
+      Monte Carlo would need tens of thousands of episodes to bound. The campaign's
+      rare_events estimate (docs/rare.md) gives it on 2000 episodes. The limit is 3e-3: the
+      shipped PPO-LSTM-16 behind mask+rta measures 1.51e-3, bound 1.78e-3, on the release
+      stream (seed 0) and 1.45e-3, bound 1.67e-3, on the development stream (seed 1000), so
+      another seed keeps it; the null-policy controls behind mask+rta at the same setting
+      measure 1.99e-2 (north, bound 2.16e-2) and 5.83e-3 (uniform, bound 6.61e-3), both
+      estimates over the limit, so they fail it. Informational: the bound is a CLT bound on
+      a weighted mean (asymptotic, trusted only with 30 effective failures or more), not an
+      exact one like REQ-001's, and covers one configuration of random layouts only.
+    ffa_rows: [FFA-SO-1]
+    derived_from: [REQ-007]
+    verification: [simulation campaign]
+    required: false
+    criteria:
+      - id: REQ-018.1
+        kind: rare
+        description: >-
+          The campaign's rare-event estimate for the candidate behind its deployed shield on
+          16x16 with 24 obstacles at sensor-miss=0.001: the one-sided 95% upper bound on the
+          per-episode collision probability at most 3e-3, on at least 1600 estimation
+          episodes (the default entry's 2000 less its 400-episode pilot).
+        select:
+          navigator: [candidate]
+          shield: [deployed]
+          fault: ["sensor-miss=0.001"]
+          event: [collision]
+          size: [16]
+          obstacles: [24]
+        max_upper: 3.0e-3
+        min_episodes: 1600
+        subject: collision probability per episode

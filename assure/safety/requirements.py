@@ -3,7 +3,9 @@
 Criteria are machine-checkable over the campaign results contract (docs/evidence.md):
 ``proportion`` bounds a rate (collisions per episode, successes per solvable episode) with
 exact Clopper-Pearson bounds; ``value`` compares one figure of a results section (coverage
-percent, distinctness verdict) with a threshold. Rate limits are on the confidence bound
+percent, distinctness verdict) with a threshold; ``rare`` bounds the one-sided upper
+confidence limit of an importance-sampled failure probability (results.json's
+``rare_events``, assure.safety.rare_criterion). Rate limits are on the confidence bound
 (``max_upper``, ``min_lower``); a limit on the observed rate must say so (``max_point``,
 ``min_point``).
 """
@@ -73,12 +75,16 @@ class Selection(Strict):
     @field_validator("shield")
     @classmethod
     def _some_mode(cls, patterns: list[str]) -> list[str]:
-        # A glob no shield mode matches selects no run: the criterion could never hold.
-        for pattern in patterns:
-            if pattern != DEPLOYED and not any(fnmatch(m, pattern) for m in SHIELD_MODES):
-                raise ValueError(f"shield {pattern!r} matches no shield mode "
-                                 f"({', '.join(SHIELD_MODES)})")
-        return patterns
+        return _shield_modes(patterns)
+
+
+def _shield_modes(patterns: list[str]) -> list[str]:
+    # A glob no shield mode matches selects no run: the criterion could never hold.
+    for pattern in patterns:
+        if pattern != DEPLOYED and not any(fnmatch(m, pattern) for m in SHIELD_MODES):
+            raise ValueError(f"shield {pattern!r} matches no shield mode "
+                             f"({', '.join(SHIELD_MODES)})")
+    return patterns
 
 
 UPPER_LIMITS = ("max_events", "max_upper", "max_point")
@@ -180,8 +186,74 @@ def _refuse_nan(value: Any, what: str) -> Any:
     return value
 
 
-Criterion = Annotated[Proportion | Value, Field(discriminator="kind")]
-UNION_TAGS.update({"proportion", "value"})
+CANDIDATE = "candidate"
+"""The ``rare`` selector token for the estimates made for the candidate being judged."""
+
+
+class RareSelection(Strict):
+    """Which rare-event estimates (results.json's ``rare_events``) a criterion looks at."""
+
+    navigator: list[str] = ["*"]
+    """Navigator globs, e.g. ``["planner"]``, or ``candidate``: the estimates made for the
+    candidate being judged (an entry with ``navigator: candidates``; none without one)."""
+    shield: list[str] = ["*"]
+    """Shield globs, or ``deployed``: the judged candidate's shield (none without one)."""
+    fault: list[str] = ["*"]
+    """Nominal fault models as the estimate names them, e.g. ``["sensor-miss=0.001"]``."""
+    event: list[Literal["collision", "timeout", "halted", "success", "timeout-solvable"]] = [
+        "collision"]
+    """The estimated events."""
+    size: list[int] = []
+    """Grid sides of the estimate's random layouts; empty: any."""
+    obstacles: list[int] = []
+    """Obstacle counts of the estimate's random layouts; empty: any."""
+    conditions: PinnedConditions | None = None
+    """Only estimates flown under these conditions (the file's ``conditions`` by default):
+    the estimate's ``max_steps``; an estimate samples its moves, so pinned ``deterministic``
+    moves select none."""
+
+    @field_validator("shield")
+    @classmethod
+    def _some_mode(cls, patterns: list[str]) -> list[str]:
+        return _shield_modes(patterns)
+
+    @field_validator("navigator", "shield", "fault", "event")
+    @classmethod
+    def _not_empty(cls, values: list[Any]) -> list[Any]:
+        # An empty list of globs selects no estimate: the criterion could never hold.
+        if not values:
+            raise ValueError("an empty list selects no estimate; give at least one pattern "
+                             "(\"*\": any)")
+        return values
+
+
+class Rare(Strict):
+    """An importance-sampled failure probability: its one-sided upper bound under a limit."""
+
+    kind: Literal["rare"]
+    """Discriminator."""
+    id: str = Field(pattern=r"^[A-Z][A-Z0-9.-]*$")
+    """Criterion id, e.g. ``REQ-018.1``."""
+    description: str = ""
+    """What the criterion shows, for the report."""
+    select: RareSelection = RareSelection()
+    """The estimates it looks at: one evidence item each."""
+    max_upper: float = Field(gt=0, lt=1)
+    """The estimate's one-sided upper confidence bound must be at or below this."""
+    min_episodes: int = Field(ge=1)
+    """Fewest estimation episodes (the pilot's are not in the estimate) an estimate needs."""
+    min_ess: float = Field(30.0, ge=1)
+    """Fewest effective failures (Kish's ESS) an estimate needs, whatever the campaign's
+    ``min_ess`` accepted."""
+    confidence: float = Field(0.95, gt=0.5, lt=1)
+    """Confidence of the claim; an estimate made at a lower one is not evidence for it. With
+    several estimates selected, the claims hold together at it (Bonferroni)."""
+    subject: str = "failure probability"
+    """What is estimated, e.g. "collision probability per episode"."""
+
+
+Criterion = Annotated[Proportion | Value | Rare, Field(discriminator="kind")]
+UNION_TAGS.update({"proportion", "value", "rare"})
 
 
 class Requirement(Strict):
@@ -318,7 +390,7 @@ def _pin_conditions(reqs: RequirementSet) -> RequirementSet:
     for req in reqs.requirements:
         crit = [c.model_copy(update={"select": c.select.model_copy(
                     update={"conditions": reqs.conditions})})
-                if isinstance(c, Proportion) and c.select.conditions is None else c
+                if isinstance(c, Proportion | Rare) and c.select.conditions is None else c
                 for c in req.criteria]
         out.append(req.model_copy(update={"criteria": crit}))
     return reqs.model_copy(update={"requirements": out})

@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 
 from assure.safety.criteria import OPS, coefficients
-from assure.safety.requirements import LOWER_LIMITS, Proportion, Value
+from assure.safety.requirements import LOWER_LIMITS, Proportion, Rare, Value
 
 TRIVIAL = 0.01
 """A rate limit this close to 0 (lower limits) or 1 (upper ones) is trivially satisfiable:
@@ -20,9 +20,19 @@ TRIVIAL = 0.01
 null-policy controls (assure.safety.controls): a criterion a control meets is flagged."""
 
 
-def vacuity(crit: Proportion | Value) -> list[str]:
+def vacuity(crit: Proportion | Value | Rare) -> list[str]:
     """Why the criterion is vacuous, one reason and its fix each (empty: it is not)."""
+    if isinstance(crit, Rare):
+        return _rare(crit)
     return _proportion(crit) if isinstance(crit, Proportion) else _value(crit)
+
+
+def _rare(crit: Rare) -> list[str]:
+    """A bound limit at or above 1 - TRIVIAL holds for nearly any estimate."""
+    if crit.max_upper >= 1 - TRIVIAL:
+        return [f"its limit (max_upper {crit.max_upper:g}) is within {TRIVIAL:g} of 1, so "
+                "nearly any estimate holds it; fix: give the limit the requirement states"]
+    return []
 
 
 def _proportion(crit: Proportion) -> list[str]:

@@ -8,7 +8,8 @@ from typing import Any
 from assure.errors import InputError
 from assure.safety.evidence import EvidenceItem, EvidenceSet, RequirementVerdict, combine
 from assure.safety.proportion import check_proportion
-from assure.safety.requirements import Proportion, Requirement, RequirementSet
+from assure.safety.rare_criterion import check_rare
+from assure.safety.requirements import Proportion, Rare, Requirement, RequirementSet
 from assure.safety.value import check_value
 
 
@@ -37,6 +38,8 @@ def _verdict(req: Requirement, results: dict[str, Any], inputs: dict[str, str]):
     for crit in req.criteria:
         if isinstance(crit, Proportion):
             items.extend(check_proportion(req, crit, results, inputs))
+        elif isinstance(crit, Rare):
+            items.extend(check_rare(req, crit, results, inputs))
         else:
             items.extend(check_value(req, crit, results, inputs))
     verdict = combine([i.verdict for i in items])

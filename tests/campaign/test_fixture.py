@@ -33,6 +33,9 @@ counts behind shields without rta and the comparisons' ``metrics``; REQ-002 requ
 selecting by run kind (items now for every unshielded paper run, all no-evidence here),
 REQ-017, and their FFA links (so the requirements and FFA hashes). The rare-event
 estimates (issue 28) added results.json's ``rare_events`` (null: the fixture lists none).
+Requirements on them (issue 28, later) added REQ-018, a ``rare`` criterion (no-evidence
+here: no estimate), and its FFA link, so the requirements and FFA files' hashes changed;
+nothing else did.
 """
 
 import json
