@@ -161,7 +161,7 @@ def test_report_command(tmp_path: Path, rendered, run_cli) -> None:
     write_evidence(tmp_path / "evidence.json", CampaignEvidence((evidence,), "", ""))
     got = run_cli("report", "--evidence", str(tmp_path), "--out", str(tmp_path / "out.html"))
     assert got.code == 0 and "wrote" in got.out
-    assert (tmp_path / "out.html").read_text(encoding="utf-8").count('class="req"') == 17
+    assert (tmp_path / "out.html").read_text(encoding="utf-8").count('class="req"') == 18
     bad = run_cli("report", "--evidence", str(tmp_path / "none"), "--out", str(tmp_path / "x"))
     assert bad.code == 2 and "neither results.json nor evidence.json" in bad.err
     assert not (tmp_path / "x").exists()
@@ -171,7 +171,7 @@ def test_check_commands(run_cli, tmp_path: Path) -> None:
     ok = run_cli("ffa", "check", str(default_ffa_path()))
     assert ok.code == 0 and "trace: OK" in ok.out
     ok = run_cli("requirements", "check", str(default_requirements_path()))
-    assert ok.code == 0 and "17 requirements" in ok.out
+    assert ok.code == 0 and "18 requirements" in ok.out
     bad = tmp_path / "ffa.yaml"
     bad.write_text("system: x\nhazards: []\nfunctions: []\n", encoding="utf-8")
     got = run_cli("ffa", "check", str(bad))
