@@ -246,8 +246,9 @@ class Rare(Strict):
     """Fewest effective failures (Kish's ESS) an estimate needs, whatever the campaign's
     ``min_ess`` accepted."""
     confidence: float = Field(0.95, gt=0.5, lt=1)
-    """Confidence of the claim; an estimate made at a lower one is not evidence for it. With
-    several estimates selected, the claims hold together at it (Bonferroni)."""
+    """Confidence of the claim: the bound is taken at it from the estimate and its standard
+    error (the estimator's CLT bound); with several estimates selected, family-wise
+    (Bonferroni)."""
     subject: str = "failure probability"
     """What is estimated, e.g. "collision probability per episode"."""
 

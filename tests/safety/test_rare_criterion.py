@@ -208,3 +208,21 @@ def test_the_shipped_requirement_is_traced_without_defect(reqs) -> None:
     assert "requirement:REQ-018" in graph.successors("row:FFA-SO-1")
     assert "REQ-018" in next(d for f in ffa.functions for d in f.deviations
                              if d.id == "FFA-SO-1").requirements
+
+
+def test_the_default_campaign_makes_the_estimate_req018_needs(reqs) -> None:
+    # REQ-018 is about the shipped default's first estimate: a change to that entry (another
+    # rate, layouts or a smaller budget) must come with the requirement's.
+    from assure.campaign.config import load_campaign
+    from assure.rare.estimate import RareOptions
+
+    cfg = load_campaign(Path(__file__).parents[2] / "scenarios" / "campaign.yaml")
+    (crit,) = reqs.get("REQ-018").criteria
+    entry = next(e for e in cfg.rare_events if e.for_candidates)
+    sel = crit.select
+    assert entry.shield is None and sel.navigator == ["candidate"] and sel.shield == ["deployed"]
+    assert [entry.size, entry.obstacles, entry.fault, entry.event] == [
+        *sel.size, *sel.obstacles, *sel.fault, *sel.event]
+    pilot = int(entry.episodes * RareOptions(entry.episodes).adapt_fraction)
+    assert entry.episodes - pilot >= crit.min_episodes
+    assert entry.min_ess >= crit.min_ess and cfg.max_steps == reqs.conditions.max_steps
