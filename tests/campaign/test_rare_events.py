@@ -148,3 +148,37 @@ def test_a_campaign_without_rare_events_writes_null(tmp_path: Path) -> None:
     outcome = run_campaign(config, out=tmp_path / "out")
     assert outcome.results["rare_events"] is None
     jsonschema.validate(outcome.results, SCHEMA)
+
+
+def test_a_rare_criterion_judges_the_campaigns_own_records(campaign: Path,
+                                                           tmp_path: Path) -> None:
+    # The records the phase writes are what a `rare` criterion reads: a bound the campaign
+    # recorded passes the check against estimate + z * std error, the candidate's own
+    # estimate is selected by `candidate`/`deployed`, and its refusal is no evidence.
+    from assure.results.candidate import Candidate
+    from assure.safety.case import candidate_view
+    from assure.safety.requirements import load_requirements
+    from assure.safety.verdicts import check_requirements
+
+    results = _results(campaign)
+    evidence = json.loads((campaign.parent / "out" / "evidence.json").read_text())
+    shipped = evidence["cases"][0]["requirements"]["REQ-018"]
+    assert shipped["verdict"] == "no-evidence"  # no estimate at sensor-miss=0.001 on 16/24
+    assert "no rare-event estimate matches" in shipped["items"][0]["sentence"]
+    reqs = tmp_path / "reqs.yaml"
+    reqs.write_text(yaml.safe_dump({"requirements": [{
+        "id": "REQ-001", "statement": "s", "rationale": "r", "ffa_rows": ["FFA-1"],
+        "verification": ["simulation campaign"], "required": False, "criteria": [
+            {"id": "REQ-001.1", "kind": "rare", "select": {"navigator": ["planner"],
+                                                          "fault": ["sensor-miss=0.001"]},
+             "max_upper": 0.9, "min_episodes": 1, "min_ess": 1},
+            {"id": "REQ-001.2", "kind": "rare", "select": {
+                "navigator": ["candidate"], "shield": ["deployed"], "fault": ["wind=0.05"]},
+             "max_upper": 0.9, "min_episodes": 1, "min_ess": 1}]}]}))
+    (cand,) = [Candidate.from_dict(c) for c in results["candidates"]]
+    case = check_requirements(load_requirements(reqs), candidate_view(results, cand))
+    planner, own = case.get("REQ-001").items
+    assert planner.verdict == "holds", planner.sentence
+    assert planner.bound == pytest.approx(results["rare_events"]["estimates"][0]["upper"])
+    assert own.details["candidate"] == cand.name and own.details["shield"] == "mask+rta"
+    assert own.verdict == "no-evidence" and "refused a bound" in own.sentence
