@@ -226,3 +226,15 @@ def test_the_default_campaign_makes_the_estimate_req018_needs(reqs) -> None:
     pilot = int(entry.episodes * RareOptions(entry.episodes).adapt_fraction)
     assert entry.episodes - pilot >= crit.min_episodes
     assert entry.min_ess >= crit.min_ess and cfg.max_steps == reqs.conditions.max_steps
+
+
+def test_requirements_check_refuses_a_bad_rare_criterion_in_one_line(run_cli,
+                                                                     tmp_path: Path) -> None:
+    text = default_requirements_path().read_text(encoding="utf-8")
+    marker = "        max_upper: 3.0e-3\n        min_episodes: 1600\n"
+    assert marker in text
+    path = tmp_path / "r.yaml"
+    path.write_text(text.replace(marker, "        max_upper: 3.0e-3\n"), encoding="utf-8")
+    got = run_cli("requirements", "check", str(path))
+    assert got.code == 2 and got.err.count("\n") == 1
+    assert "r.yaml:" in got.err and "min_episodes" in got.err and "fix:" in got.err
