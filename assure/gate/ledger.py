@@ -40,7 +40,7 @@ from typing import Any
 
 from assure.errors import InputError, IntegrityError
 from assure.fileio import atomic_write_text
-from assure.safety.requirements import Proportion, RequirementSet
+from assure.safety.requirements import Proportion, Rare, RequirementSet
 
 LEDGER_NAME = "ledger.jsonl"
 
@@ -103,13 +103,14 @@ def record(folder: Path, attempt: Attempt, *, passed: bool, level: float) -> Non
 
 
 def corrected(reqs: RequirementSet, attempt: int) -> RequirementSet:
-    """The requirements with every proportion's ``1 - confidence`` divided by ``attempt``."""
+    """The requirements with every proportion's and rare-event bound's ``1 - confidence``
+    divided by ``attempt``."""
     if attempt <= 1:
         return reqs
     out = []
     for req in reqs.requirements:
         crit = [c.model_copy(update={"confidence": 1 - (1 - c.confidence) / attempt})
-                if isinstance(c, Proportion) else c for c in req.criteria]
+                if isinstance(c, Proportion | Rare) else c for c in req.criteria]
         out.append(req.model_copy(update={"criteria": crit}))
     return reqs.model_copy(update={"requirements": out})
 

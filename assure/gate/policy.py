@@ -349,13 +349,27 @@ def looser_requirements(new: RequirementSet, old: RequirementSet) -> list[str]:
     return found
 
 
+def _rare_relaxed(new: Any, old: Any) -> str:
+    """How a rare-event criterion was loosened ('' when it was not)."""
+    if new.select != old.select:
+        return "selects otherwise"
+    if new.max_upper > old.max_upper:
+        return f"max_upper {new.max_upper!r} is looser than {old.max_upper:g}"
+    for name in ("min_episodes", "min_ess", "confidence"):
+        if getattr(new, name) < getattr(old, name):
+            return f"{name} {getattr(new, name)!r} below {getattr(old, name)!r}"
+    return ""
+
+
 def _relaxed(new: Any, old: Any) -> str:
-    from assure.safety.requirements import LOWER_LIMITS, Proportion
+    from assure.safety.requirements import LOWER_LIMITS, Proportion, Rare
 
     if new is None:
         return "dropped"
     if type(new) is not type(old):
         return "changed kind"
+    if isinstance(old, Rare):
+        return _rare_relaxed(new, old)
     if not isinstance(old, Proportion):
         same = (new.path, new.op, new.value, new.measure) == (old.path, old.op, old.value,
                                                               old.measure)

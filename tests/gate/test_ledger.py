@@ -77,3 +77,14 @@ def test_a_signed_ledger_refuses_a_removed_entry(tmp_path, monkeypatch):
     path.write_text("\n".join([lines[0], lines[2]]) + "\n")  # forget the second attempt
     with pytest.raises(IntegrityError, match="ledger.jsonl:2: the entry's signature"):
         read_entries(tmp_path)
+
+
+def test_a_rare_event_criterion_is_tightened_on_the_second_attempt():
+    from assure.gate.ledger import corrected
+    from assure.safety import load_requirements
+    from assure.safety.requirements import Rare, default_requirements_path
+
+    reqs = load_requirements(default_requirements_path())
+    rare = [c for r in corrected(reqs, 2).requirements for c in r.criteria
+            if isinstance(c, Rare)]
+    assert rare and all(abs(c.confidence - 0.975) < 1e-12 for c in rare)

@@ -315,3 +315,17 @@ def test_a_campaign_that_fails_after_judging_leaves_no_evidence(root, mlp_policy
     assert not (root / "out" / "evidence.json").exists()
     with pytest.raises(InputError, match="no evidence.json"):
         gate(root)
+
+
+def test_a_loosened_rare_event_criterion_is_named():
+    from assure.gate.policy import _relaxed
+    from assure.safety import load_requirements
+    from assure.safety.requirements import Rare, default_requirements_path
+
+    reqs = load_requirements(default_requirements_path())
+    old = next(c for r in reqs.requirements for c in r.criteria if isinstance(c, Rare))
+    assert _relaxed(old, old) == ""
+    looser = old.model_copy(update={"max_upper": old.max_upper * 2})
+    assert "max_upper" in _relaxed(looser, old)
+    fewer = old.model_copy(update={"min_episodes": old.min_episodes - 1})
+    assert "min_episodes" in _relaxed(fewer, old)
