@@ -84,7 +84,13 @@ def edge_rows(cfg, name: str, folder: Path, shield: str, suite: Path) -> dict[st
                    "max_steps": cfg.max_steps, "campaign_seed": cfg.seed},
                   len(layouts), cfg.chunk)
     result = run_units(units)
-    return by_family(result, [lay.tags[0] for lay in layouts])
+    out = by_family(result, [lay.tags[0] for lay in layouts])
+    share = summarize(result).get("fallback_share")
+    if share is not None:  # behind an RTA: the suite's fallback share of moves
+        out["all (fallback share of moves)"] = {"episodes": len(layouts), "successes": int(
+            (result.columns["outcome"] == "success").sum()), "collisions": int(
+            (result.columns["outcome"] == "collision").sum()), "fallback_share": share}
+    return out
 
 
 def by_family(result: EvalResult, families: list[str]) -> dict[str, dict]:
@@ -155,8 +161,9 @@ def print_block(name: str, shield: str, rows: list[dict], edge: dict, fresh: dic
     if shield == "off":
         print(f"{'paper best':<22}" + "".join(f"{b:>9d}" for b in paper_best()))
     for fam, d in sorted({**edge, "fresh-cul-de-sac (inside)": fresh}.items()):
+        share = f" fallback share {d['fallback_share']:.4f}" if "fallback_share" in d else ""
         print(f"  {fam:<26} {d['successes']:>4}/{d['episodes']:<4} "
-              f"({d['successes'] / d['episodes']:.0%}) collisions {d['collisions']}")
+              f"({d['successes'] / d['episodes']:.0%}) collisions {d['collisions']}{share}")
 
 
 def main() -> None:
