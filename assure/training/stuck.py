@@ -71,8 +71,6 @@ class StuckEndsVecEnv(GridVecEnv):
             return super().step_wait()
         world = self.world
         rewards, terminated, truncated = world.step(self._actions)
-        self._fresh = False
-        self.total_steps += self.num_envs
         running = ~(terminated | truncated) & ~world.done
         self._monitor.observe(world.pos, world.goal, running)
         stuck = running & self._monitor.stuck(STUCK_OPTIONS)
@@ -80,13 +78,8 @@ class StuckEndsVecEnv(GridVecEnv):
             world.outcome[stuck] = TIMEOUT
             terminated = terminated | stuck
             self.stuck_episodes += int(stuck.sum())
-        done = terminated | truncated
-        obs = world.observe()
-        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
-        ended = np.flatnonzero(done)
-        if ended.size:
-            self._record(ended, obs, truncated & ~terminated, infos)
-            world.load(ended, self._draw(ended.size))
-            obs[ended] = world.observe()[ended]
+        out = self._finish(rewards, terminated, truncated)
+        ended = np.flatnonzero(out[2])
+        if ended.size:  # the new episodes' monitor starts at their start cells
             self._monitor.reset(ended, world.pos, world.goal)
-        return obs, rewards.astype(np.float32), done, infos
+        return out

@@ -192,8 +192,15 @@ class GridVecEnv:
         self._actions = np.asarray(actions, dtype=np.int64).reshape(self.num_envs)
 
     def step_wait(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
+        rewards, terminated, truncated = self._world.step(self._actions)
+        return self._finish(rewards, terminated, truncated)
+
+    def _finish(
+        self, rewards: np.ndarray, terminated: np.ndarray, truncated: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
+        """After a step: count it, record the episodes that ended and start new ones there
+        (a subclass that ends episodes of its own marks them in ``terminated`` first)."""
         world = self._world
-        rewards, terminated, truncated = world.step(self._actions)
         self._fresh = False
         self.total_steps += self.num_envs
         done = terminated | truncated
