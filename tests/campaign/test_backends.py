@@ -46,6 +46,7 @@ def test_unknown_backend_is_refused(tmp_path):
         run_campaign(_config(tmp_path), out=tmp_path / "x", backend="spark")
 
 
+@pytest.mark.slow  # about 30 s (Ray's start-up): the optional backend, run with -m slow
 def test_ray_gives_the_same_evidence_as_local(tmp_path):
     ray = pytest.importorskip("ray", reason="Ray is not installed: pip install 'assure[ray]'")
     cfg = EVERY_PHASE
