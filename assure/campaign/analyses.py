@@ -47,7 +47,7 @@ def distinctness(ctx: CampaignContext, suites: list[PreparedSuite]) -> Found:
             check_bound(spec.parent)
     notes = tuple(f"distinctness: no training-set spec at {p}; skipped"
                   for p in names if not (root / p).is_file())
-    from assure.distinct import check_distinct
+    from assure.distinct import check_distinct, index_tests
     from assure.distinct.check import DistinctOptions
     from assure.safety import distinct_thresholds, load_requirements
 
@@ -56,7 +56,7 @@ def distinctness(ctx: CampaignContext, suites: list[PreparedSuite]) -> Found:
     if not specs:
         return Found(streams, notes)
     limit = ctx.cfg.quick.distinct_train_limit if ctx.quick else None
-    test: list = []
+    indexed: list = []  # the test side, indexed once for every spec (and only if one runs)
 
     # The training side's lessons split over the campaign's worker processes (the same
     # report for any number: assure.distinct.check); phases run one after another, so the
@@ -64,9 +64,10 @@ def distinctness(ctx: CampaignContext, suites: list[PreparedSuite]) -> Found:
     options = DistinctOptions(workers=ctx.cfg.workers)
 
     def one(spec) -> dict[str, Any]:
-        if not test:
-            test.extend(evaluated_layouts(ctx, suites))
-        found = check_distinct(spec, test, thresholds, limit=limit, options=options).to_dict()
+        if not indexed:
+            indexed.append(index_tests(evaluated_layouts(ctx, suites), thresholds, options))
+        found = check_distinct(spec, indexed[0], thresholds, limit=limit,
+                               options=options).to_dict()
         # Named relative to the root (the evidence must not depend on where it was made);
         # a candidate's folder outside the root is named as given.
         return {**found, "train_source": input_name(spec, root)}
@@ -92,20 +93,34 @@ def _streams_apart(ctx: CampaignContext, thresholds: Any) -> dict[str, Any] | No
 
 def _stream_report(ctx: CampaignContext, thresholds: Any) -> dict[str, Any] | None:
     from assure.campaign.suites import random_batches
-    from assure.distinct import check_distinct
 
     dev = ctx.cfg.model_copy(update={"seed": ctx.cfg.development_seed})
-    pairs = list(zip(random_batches(ctx.cfg, ctx.quick), random_batches(dev, ctx.quick),
-                     strict=True))
+    pairs = [(name, theirs, mine, thresholds) for (name, mine), (_, theirs)
+             in zip(random_batches(ctx.cfg, ctx.quick), random_batches(dev, ctx.quick),
+                    strict=True)]
     if not pairs:
         return None
-    parts = {name: check_distinct(theirs, mine, thresholds).to_dict()
-             for (name, mine), (_, theirs) in pairs}
+    workers = min(ctx.cfg.workers, len(pairs))
+    if workers > 1:  # one check per configuration, independent: side by side
+        fork = multiprocessing.get_context("fork")  # the batches are inherited, not sent
+        with ProcessPoolExecutor(workers, mp_context=fork) as pool:
+            parts = dict(pool.map(_stream_part, pairs))
+    else:
+        parts = dict(map(_stream_part, pairs))
     return {"passed": all(p["passed"] for p in parts.values()),
             "verdict": "distinct" if all(p["passed"] for p in parts.values()) else "not distinct",
             "train_source": f"development stream (seed {dev.seed})",
             "n_test": sum(p["n_test"] for p in parts.values()),
             "configurations": parts}
+
+
+def _stream_part(pair: tuple[str, Any, Any, Any]) -> tuple[str, dict[str, Any]]:
+    """One configuration's release layouts against its development ones (top level: a
+    worker process runs it)."""
+    from assure.distinct import check_distinct
+
+    name, theirs, mine, thresholds = pair
+    return name, check_distinct(theirs, mine, thresholds).to_dict()
 
 
 def training_specs(ctx: CampaignContext) -> list[str]:

@@ -100,10 +100,12 @@ def _suite_layouts(generate: str | None, file: str | None, root: Path) -> list[L
     return load_suite(root / str(file))
 
 
-def evaluated_layouts(ctx: CampaignContext, suites: list[PreparedSuite]) -> list[Layout]:
-    """Every layout the campaign tests on: the paper's configurations, the suites and the
-    fault study's."""
-    return random_layouts(ctx.cfg, ctx.quick) + [lay for s in suites for lay in load_suite(s.path)]
+def evaluated_layouts(ctx: CampaignContext, suites: list[PreparedSuite]
+                      ) -> list[LayoutBatch | Layout]:
+    """Every layout the campaign tests on: the paper's configurations and the fault study's
+    random ones (as batches: arrays, no Layout objects), then the suites'."""
+    return ([batch for _, batch in random_batches(ctx.cfg, ctx.quick)]
+            + [lay for s in suites for lay in load_suite(s.path)])
 
 
 def random_layouts(cfg: CampaignConfig, quick: bool) -> list[Layout]:

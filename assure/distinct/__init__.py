@@ -1,9 +1,10 @@
 """Train/test distinctness: exact, symmetric, near and obstacle-only duplicates, and features.
 
-Entry point: :func:`check_distinct`. See docs/distinct.md.
+Entry point: :func:`check_distinct` (with :func:`index_tests` to index a test set once
+for several training sets). See docs/distinct.md.
 """
 
-from assure.distinct.check import DistinctOptions, check_distinct
+from assure.distinct.check import DistinctOptions, TestIndex, check_distinct, index_tests
 from assure.distinct.report import (
     KINDS,
     DistinctnessReport,
@@ -21,9 +22,11 @@ __all__ = [
     "DistinctnessReport",
     "ExamplePair",
     "KindCount",
+    "TestIndex",
     "Lesson",
     "TrainingSpec",
     "check_distinct",
+    "index_tests",
     "open_training",
     "read_training_spec",
 ]

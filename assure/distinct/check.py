@@ -1,8 +1,9 @@
 """check_distinct: one streaming pass over the training set against the indexed test set.
 
-The test side is indexed once (:class:`_Context`); the training side is streamed through
-it block by block into a :class:`_Tally` (hit counts, near pairs, examples, feature
-samples). Tallies merge, so a spec's lessons can be split over worker processes.
+The test side is indexed once (:class:`TestIndex`, reusable across training sets: a
+campaign checks one test set against several); the training side is streamed through it
+block by block into a :class:`_Tally` (hit counts, near pairs, examples, feature samples).
+Tallies merge, so a spec's lessons can be split over worker processes.
 """
 
 from __future__ import annotations
@@ -22,7 +23,17 @@ from assure.distinct.hashing import HASH_BITS
 from assure.distinct.index import HashIndex, HitTally
 from assure.distinct.near import NearIndex, recall
 from assure.distinct.report import KINDS, DistinctnessReport, DistinctThresholds, KindCount
-from assure.distinct.trainset import BLOCK, TrainBlock, TrainingSet, open_training, spec_blocks
+from assure.distinct.spec import TrainingSpec
+from assure.distinct.trainset import (
+    BLOCK,
+    BlockRange,
+    TrainBlock,
+    TrainingSet,
+    lesson_counts,
+    open_training,
+    spec_blocks,
+    spec_ranges,
+)
 from assure.distinct.variants import TestSet
 from assure.errors import InputError
 from assure.world.batch import LayoutBatch
@@ -45,13 +56,44 @@ class DistinctOptions:
     block: int = BLOCK
     """Training layouts per block (memory is about block x W x H bytes)."""
     workers: int = 1
-    """Processes regenerating a spec's lessons in parallel (lessons are the unit of work;
-    the result is the same for any number)."""
+    """Processes regenerating a spec's layouts in parallel (ranges of blocks are the unit
+    of work; the result is the same for any number)."""
+
+
+@dataclass(frozen=True)
+class TestIndex:
+    """The test side, indexed for lookups: what every check against it reads.
+
+    Built by :func:`index_tests`; a check given one reuses it (a campaign indexes its
+    evaluated layouts once for all its training sets).
+    """
+
+    __test__ = False  # not a pytest class, despite the name
+
+    tests: TestSet
+    index: HashIndex
+    near: NearIndex | None
+    """None when built without the near-duplicate check."""
+    near_params: tuple[float, int] | None
+    """(jaccard, radius) the near index was built for."""
+
+
+def index_tests(test: Sequence[Layout | LayoutBatch] | LayoutBatch,
+                thresholds: DistinctThresholds | None = None,
+                options: DistinctOptions | None = None) -> TestIndex:
+    """Index ``test`` once for any number of :func:`check_distinct` calls with the same
+    near-duplicate settings (``thresholds.near_jaccard``, ``near_radius``, ``options.near``)."""
+    thr, opt = thresholds or DistinctThresholds(), options or DistinctOptions()
+    tests = TestSet.of(test)
+    if not opt.near:
+        return TestIndex(tests, HashIndex(tests), None, None)
+    return TestIndex(tests, HashIndex(tests), NearIndex(tests, thr.near_jaccard, thr.near_radius),
+                     (thr.near_jaccard, thr.near_radius))
 
 
 def check_distinct(
     train: Any,
-    test: Sequence[Layout] | LayoutBatch,
+    test: Sequence[Layout | LayoutBatch] | LayoutBatch | TestIndex,
     thresholds: DistinctThresholds | None = None,
     *,
     limit: int | None = None,
@@ -60,8 +102,10 @@ def check_distinct(
     """Measure how distinct ``test`` is from ``train`` and judge it against ``thresholds``.
 
     ``train``: a training_set.json path, a policy folder holding one, the parsed spec, a
-    suite path, a list of Layouts or a LayoutBatch. ``limit``: compare only the first
-    ``limit`` training layouts (a quick run; the report says how many were compared).
+    suite path, a list of Layouts or a LayoutBatch. ``test``: layouts, batches, or a
+    :class:`TestIndex` built with the same near-duplicate settings. ``limit``: compare
+    only the first ``limit`` training layouts (a quick run; the report says how many were
+    compared).
     """
     thresholds = thresholds or DistinctThresholds()
     options = options or DistinctOptions()
@@ -72,9 +116,21 @@ def check_distinct(
                          "n_examples >= 0")
     training = open_training(train)
     n_used = training.n_layouts if limit is None else min(limit, training.n_layouts)
-    ctx = _Context(TestSet.of(test), thresholds, options, n_used)
+    indexed = test if isinstance(test, TestIndex) else index_tests(test, thresholds, options)
+    ctx = _Context(_matching(indexed, thresholds, options), thresholds, options, n_used)
     tally = _scan_all(ctx, training, limit)
     return ctx.report(tally, training.source, training.n_layouts)
+
+
+def _matching(indexed: TestIndex, thr: DistinctThresholds, opt: DistinctOptions) -> TestIndex:
+    """The index, if it was built for these settings (else its near pairs would be judged
+    at another similarity than the report states)."""
+    wanted = (thr.near_jaccard, thr.near_radius) if opt.near else None
+    if indexed.near_params != wanted:
+        raise InputError(f"distinctness: the test index was built for near-duplicate "
+                         f"settings {indexed.near_params}, the check asks for {wanted}; "
+                         "index the test set with the check's thresholds and options")
+    return indexed
 
 
 @dataclass
@@ -100,11 +156,10 @@ class _Tally:
 class _Context:
     """The indexed test side and the settings: everything a pass reads, nothing it writes."""
 
-    def __init__(self, tests: TestSet, thr: DistinctThresholds, opt: DistinctOptions,
+    def __init__(self, indexed: TestIndex, thr: DistinctThresholds, opt: DistinctOptions,
                  n_train: int) -> None:
-        self.tests, self.thr, self.opt = tests, thr, opt
-        self.index = HashIndex(tests)
-        self.near = NearIndex(tests, thr.near_jaccard, thr.near_radius) if opt.near else None
+        self.tests, self.thr, self.opt = indexed.tests, thr, opt
+        self.index, self.near = indexed.index, indexed.near
         self.sample = feat.sample_rows(n_train, opt.n_feature_samples)
 
     def new_tally(self) -> _Tally:
@@ -165,37 +220,42 @@ class _Context:
 
 def _scan_all(ctx: _Context, training: TrainingSet, limit: int | None) -> _Tally:
     spec = training.spec
-    if spec is None or ctx.opt.workers == 1 or len(spec.lessons) == 1:
+    if spec is None or ctx.opt.workers == 1:
         return ctx.scan(training.blocks(limit, ctx.opt.block))
-    shares = _balance([les.n_layouts for les in spec.lessons], ctx.opt.workers)
+    ranges = _work(spec, limit, ctx.opt.block, ctx.opt.workers)
+    if len(ranges) == 1:
+        return ctx.scan(training.blocks(limit, ctx.opt.block))
     global _SHARED
     _SHARED = (ctx, training, limit)  # handed to the forked workers by copy-on-write
     try:
         fork = multiprocessing.get_context("fork")
-        with ProcessPoolExecutor(len(shares), mp_context=fork) as pool:
-            parts = list(pool.map(_scan_share, shares))
+        with ProcessPoolExecutor(ctx.opt.workers, mp_context=fork) as pool:
+            parts = list(pool.map(_scan_range, ranges))
     finally:
         _SHARED = None
     total = parts[0]
-    for part in parts[1:]:
+    for part in parts[1:]:  # merging is order-free: the report is the same however split
         total.merge(part)
     return total
 
 
 _SHARED: tuple[_Context, TrainingSet, int | None] | None = None
 
+_RANGES_PER_WORKER = 6
+"""Pieces of work per worker: enough that the last ones end close together."""
 
-def _scan_share(lessons: frozenset[int]) -> _Tally:
+
+def _work(spec: TrainingSpec, limit: int | None, block: int, workers: int
+          ) -> list[BlockRange]:
+    """The spec's blocks in ranges, costliest first (cells per layout stand in for cost), so
+    the pool's free worker always takes the largest piece left."""
+    n_blocks = sum(-(-n // block) for n in lesson_counts(spec, limit))
+    per_range = max(1, n_blocks // (_RANGES_PER_WORKER * workers))
+    ranges = spec_ranges(spec, limit, block, per_range)
+    area = [les.size[0] * les.size[1] for les in spec.lessons]
+    return sorted(ranges, key=lambda r: -r.count * area[r.lesson])
+
+
+def _scan_range(part: BlockRange) -> _Tally:
     ctx, training, limit = _SHARED
-    return ctx.scan(spec_blocks(training.spec, limit, ctx.opt.block, lessons))
-
-
-def _balance(sizes: list[int], workers: int) -> list[frozenset[int]]:
-    """Lessons per worker, largest first onto the least loaded (the lesson is indivisible)."""
-    loads = [0] * min(workers, len(sizes))
-    shares: list[set[int]] = [set() for _ in loads]
-    for pos in sorted(range(len(sizes)), key=lambda i: -sizes[i]):
-        w = loads.index(min(loads))
-        loads[w] += sizes[pos]
-        shares[w].add(pos)
-    return [frozenset(s) for s in shares if s]
+    return ctx.scan(spec_blocks(training.spec, limit, ctx.opt.block, [part]))

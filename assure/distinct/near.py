@@ -39,12 +39,17 @@ def recall(jaccard: float) -> float:
 
 @functools.lru_cache(maxsize=16)
 def _table(size: tuple[int, int]) -> np.ndarray:
-    """(N_BANDS * N_ROWS, W*H + 1) random hash values per cell; the extra column pads."""
+    """(W*H + 1, N_BANDS * N_ROWS) random hash values per cell; the extra row pads.
+
+    Cell-major: a cell's 60 values are one contiguous row, so gathering an obstacle set's
+    rows reads whole cache lines (twice as fast as one hash function at a time).
+    """
     w, h = size
     rng = np.random.default_rng([_TABLE_SEED, w, h])
     table = rng.integers(0, np.iinfo(np.uint64).max, (N_BANDS * N_ROWS, w * h + 1),
                          dtype=np.uint64, endpoint=False)
     table[:, -1] = np.iinfo(np.uint64).max
+    table = np.ascontiguousarray(table.T)
     table.flags.writeable = False  # shared by every caller through the cache
     return table
 
@@ -56,22 +61,30 @@ def obstacle_cells(blocked: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     rows, cols = np.nonzero(flat)
     counts = np.bincount(rows, minlength=n)
     k_max = int(counts.max()) if n else 0
+    if n and counts.min() == k_max:  # the usual block: k obstacles in every grid
+        return cols.reshape(n, k_max), counts
     cells = np.full((n, k_max), flat.shape[1], dtype=np.int64)
     starts = np.cumsum(counts) - counts
     cells[rows, np.arange(rows.size) - starts[rows]] = cols
     return cells, counts
 
 
+_GATHER = 4096
+"""Obstacle cells gathered at once (their rows of the table: about 2 MB, cache-sized)."""
+
+
 def band_keys(blocked: np.ndarray, table: np.ndarray) -> np.ndarray:
     """(B, N_BANDS) uint64 band keys from the grids' min-hash signatures."""
-    # (k_max, B): the minimum then runs down contiguous rows, 2x faster than along axis 1.
-    cells = np.ascontiguousarray(obstacle_cells(blocked)[0].T)
-    sig = np.empty((blocked.shape[0], table.shape[0]), dtype=np.uint64)
-    for j in range(table.shape[0]):
-        sig[:, j] = table[j][cells].min(axis=0, initial=np.iinfo(np.uint64).max)
-    keys = np.empty((blocked.shape[0], N_BANDS), dtype=np.uint64)
+    cells = obstacle_cells(blocked)[0]
+    n, k_max = cells.shape
+    sig = np.full((n, table.shape[1]), np.iinfo(np.uint64).max, dtype=np.uint64)
+    if k_max:
+        piece = max(1, _GATHER // k_max)
+        for lo in range(0, n, piece):
+            sig[lo:lo + piece] = table[cells[lo:lo + piece]].min(axis=1)
+    keys = np.empty((n, N_BANDS), dtype=np.uint64)
     for b in range(N_BANDS):
-        acc = np.full(blocked.shape[0], b, dtype=np.uint64)
+        acc = np.full(n, b, dtype=np.uint64)
         for j in range(b * N_ROWS, (b + 1) * N_ROWS):
             acc = mix64(acc ^ sig[:, j])
         keys[:, b] = acc

@@ -7,7 +7,7 @@ them: memory is one block.
 from __future__ import annotations
 
 import os
-from collections.abc import Collection, Iterator, Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -36,28 +36,50 @@ class TrainBlock:
     """Lesson the block belongs to (None for stored layouts)."""
 
 
+@dataclass(frozen=True)
+class BlockRange:
+    """Blocks ``first .. first + count - 1`` of one lesson: a worker's unit of work."""
+
+    lesson: int
+    """Position in ``spec.lessons``."""
+    first: int
+    count: int
+
+
+def spec_ranges(spec: TrainingSpec, limit: int | None, block: int, per_range: int
+                ) -> list[BlockRange]:
+    """The spec's blocks cut into ranges of ``per_range`` blocks, lesson by lesson."""
+    out = []
+    for pos, todo in enumerate(lesson_counts(spec, limit)):
+        n_blocks = -(-todo // block)
+        out += [BlockRange(pos, first, min(per_range, n_blocks - first))
+                for first in range(0, n_blocks, per_range)]
+    return out
+
+
 def spec_blocks(
     spec: TrainingSpec,
     limit: int | None = None,
     block: int = BLOCK,
-    lessons: Collection[int] | None = None,
+    ranges: Sequence[BlockRange] | None = None,
 ) -> Iterator[TrainBlock]:
     """Regenerate the spec's layouts in order, ``block`` at a time (the first ``limit``).
 
-    ``lessons``: positions in ``spec.lessons`` to regenerate (default all); offsets stay
-    those of the whole set, so a set split over workers keeps one numbering.
+    ``ranges``: the parts to regenerate (default all). A range starts its lesson's stream
+    mid-way (``skip``), so its blocks are exactly those of the whole pass, and offsets stay
+    those of the whole set: a set split over workers keeps one numbering and one report.
     """
-    offset = 0
-    for pos, (lesson, todo) in enumerate(zip(spec.lessons, lesson_counts(spec, limit),
-                                             strict=True)):
-        if lessons is None or pos in lessons:
-            stream = lesson.stream()
-            done = 0
-            while done < todo:
-                batch = stream.take(min(block, todo - done))
-                yield TrainBlock(batch, offset + done, lesson.lesson)
-                done += len(batch)
-        offset += todo
+    counts = lesson_counts(spec, limit)
+    starts = [sum(counts[:i]) for i in range(len(counts))]
+    for part in spec_ranges(spec, limit, block, 1 << 62) if ranges is None else ranges:
+        lesson, stream = spec.lessons[part.lesson], spec.lessons[part.lesson].stream()
+        done = part.first * block
+        end = min(counts[part.lesson], done + part.count * block)
+        stream.skip(done)
+        while done < end:
+            batch = stream.take(min(block, end - done))
+            yield TrainBlock(batch, starts[part.lesson] + done, lesson.lesson)
+            done += len(batch)
 
 
 def lesson_counts(spec: TrainingSpec, limit: int | None) -> list[int]:

@@ -34,14 +34,27 @@ class TestSet:
         return len(self.labels)
 
     @classmethod
-    def of(cls, test: Sequence[Layout] | LayoutBatch) -> TestSet:
+    def of(cls, test: Sequence[Layout | LayoutBatch] | LayoutBatch) -> TestSet:
+        """From layouts, a batch, or a list mixing both (batches need no Layout objects:
+        a campaign's random layouts stay arrays); numbered in the order given."""
         if isinstance(test, LayoutBatch):
             return cls(((np.arange(len(test)), test),), test.labels)
-        layouts = list(test)
-        if not layouts or not all(isinstance(x, Layout) for x in layouts):
+        items = list(test)
+        if not items or not all(isinstance(x, Layout | LayoutBatch) for x in items):
             raise InputError("test set: give a non-empty list of layouts (a suite)")
-        groups = tuple((np.asarray(idx), batch) for idx, batch in group_by_size(layouts))
-        return cls(groups, tuple(lay.label for lay in layouts))
+        by_size: dict[tuple[int, int], list[tuple[np.ndarray, LayoutBatch]]] = {}
+        offset = 0
+        for part in _runs(items):
+            for idx, batch in _grouped(part):
+                by_size.setdefault(batch.size, []).append((np.asarray(idx) + offset, batch))
+            offset += len(part)
+        groups = tuple((np.concatenate([i for i, _ in parts]),
+                        LayoutBatch.concat([b for _, b in parts]))
+                       for parts in by_size.values())
+        labels = tuple(lab for part in _runs(items) for lab in _labels(part))
+        if not labels:
+            raise InputError("test set: give a non-empty list of layouts (a suite)")
+        return cls(groups, labels)
 
     def locate(self, index: int) -> tuple[LayoutBatch, int]:
         """The batch holding test layout ``index`` and its row there."""
@@ -50,6 +63,32 @@ class TestSet:
             if rows.size:
                 return batch, int(rows[0])
         raise IndexError(index)
+
+
+def _runs(items: list[Layout | LayoutBatch]) -> Iterator[LayoutBatch | list[Layout]]:
+    """Each batch on its own, consecutive layouts together."""
+    layouts: list[Layout] = []
+    for item in items:
+        if isinstance(item, LayoutBatch):
+            if layouts:
+                yield layouts
+                layouts = []
+            yield item
+        else:
+            layouts.append(item)
+    if layouts:
+        yield layouts
+
+
+def _grouped(part: LayoutBatch | list[Layout]) -> list[tuple[list[int] | np.ndarray,
+                                                          LayoutBatch]]:
+    if isinstance(part, LayoutBatch):
+        return [(np.arange(len(part)), part)] if len(part) else []
+    return list(group_by_size(part))
+
+
+def _labels(part: LayoutBatch | list[Layout]) -> tuple[str, ...]:
+    return part.labels if isinstance(part, LayoutBatch) else tuple(x.label for x in part)
 
 
 @dataclass(frozen=True)

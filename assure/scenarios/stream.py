@@ -85,6 +85,10 @@ class FamilyStream:
                                                     layout_seed(self.seed, b))
         return lay.blocked_grid(), lay.start, lay.goal
 
+    def skip(self, n: int) -> None:
+        """Move past the next ``n`` layouts (each is built from its index alone)."""
+        self.n_drawn += n
+
     def take(self, n: int) -> LayoutBatch:
         """The next ``n`` layouts, labelled ``"<seed>:f<index>"``."""
         first = self.n_drawn

@@ -54,6 +54,18 @@ class LayoutBatch:
         goal = np.array([lay.goal for lay in layouts], dtype=np.int64)
         return cls(blocked, start, goal, tuple(lay.label for lay in layouts))
 
+    @classmethod
+    def concat(cls, batches: Sequence[LayoutBatch]) -> LayoutBatch:
+        """The batches one after another (all of one grid size)."""
+        if not batches or len({b.size for b in batches}) != 1:
+            raise LayoutError("concat needs at least one batch, all of one grid size")
+        if len(batches) == 1:
+            return batches[0]
+        return cls(np.concatenate([b.blocked for b in batches]),
+                   np.concatenate([b.start for b in batches]),
+                   np.concatenate([b.goal for b in batches]),
+                   tuple(label for b in batches for label in b.labels))
+
     def layout(self, i: int) -> Layout:
         """The i-th layout as a validated Layout (label kept as its id)."""
         xs, ys = np.nonzero(self.blocked[i])

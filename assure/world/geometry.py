@@ -86,6 +86,21 @@ def shortest_lengths(blocked: np.ndarray, start: np.ndarray, goal: np.ndarray) -
     return dist[np.arange(blocked.shape[0]), start[:, 0], start[:, 1]]
 
 
+_IN_PLANE = np.zeros((3, 3, 3), dtype=bool)
+_IN_PLANE[1] = [[0, 1, 0], [1, 1, 1], [0, 1, 0]]
+"""4-connectivity within each grid of a (B, W, H) stack, none across grids."""
+
+
 def is_solvable(blocked: np.ndarray, start: np.ndarray, goal: np.ndarray) -> np.ndarray:
-    """Bool per grid: can the start reach the goal."""
-    return shortest_lengths(blocked, start, goal) != UNREACHABLE
+    """Bool per grid: can the start reach the goal (both free, one 4-connected region).
+
+    Connected-component labelling (one C pass over the stack) instead of a wavefront: the
+    same answer as ``shortest_lengths(...) != UNREACHABLE`` at a fraction of the cost, which
+    matters where layouts are generated one at a time (scenario families, clutter tries).
+    """
+    from scipy import ndimage
+
+    labels, _ = ndimage.label(~np.asarray(blocked, dtype=bool), structure=_IN_PLANE)
+    rows = np.arange(labels.shape[0])
+    at_start = labels[rows, start[:, 0], start[:, 1]]
+    return (at_start != 0) & (at_start == labels[rows, goal[:, 0], goal[:, 1]])

@@ -84,6 +84,25 @@ class LayoutStream:
         self.n_drawn = 0
         """How many layouts have been taken so far."""
 
+    def skip(self, n: int) -> None:
+        """Move past the next ``n`` layouts as ``take(n)`` would, without building them.
+
+        Whole chunks are jumped over by advancing the bit generator: a chunk consumes
+        exactly ``CHUNK * W * H`` 64-bit outputs (one per float64 key), so a worker can
+        start mid-stream at once and still draw the same layouts.
+        """
+        if self._pos < CHUNK:  # finish the buffered chunk the ordinary way
+            part = min(n, CHUNK - self._pos)
+            self._pos += part
+            self.n_drawn += part
+            n -= part
+        whole = n // CHUNK
+        w, h = self.spec.size
+        self._rng.bit_generator.advance(whole * CHUNK * w * h)
+        self.n_drawn += whole * CHUNK
+        if n - whole * CHUNK:
+            self.take(n - whole * CHUNK)
+
     def take(self, n: int) -> LayoutBatch:
         """The next ``n`` layouts of the stream, labelled ``"<seed>:<index>"``."""
         parts, first = [], self.n_drawn

@@ -238,3 +238,40 @@ def test_non_square_grids_match_across_a_quarter_turn() -> None:
     got = {k: v.test_layouts for k, v in report.kinds.items()}
     assert got == _brute_counts(train, test, 0.8)
     assert got["exact"] + got["symmetric"] >= 16
+
+
+def test_a_split_within_lessons_gives_the_same_report(train: list[Layout]) -> None:
+    # One 2400-layout lesson at block 100 is 24 blocks: 12 workers' ranges of two blocks
+    # each start their streams mid-way (skip), and the examples come from the later ones.
+    spec = {**SPEC, "lessons": [{"lesson": 0, "size": [16, 16], "n_obstacles": 4,
+                                 "seed": 21, "n_layouts": 2400}]}
+    late = sample_layouts((16, 16), 4, 2400, 21).layouts()
+    test = [late[2100], transformed(late[1500], "rot180"), swapped(late[2399])]
+    one = check_distinct(spec, test, options=DistinctOptions(block=100)).to_dict()
+    many = check_distinct(spec, test, options=DistinctOptions(block=100, workers=2)).to_dict()
+    assert one == many
+    assert sorted(e["train_index"] for e in one["examples"]) == [1500, 2100, 2399]
+
+
+def test_an_index_is_reused_and_batches_stand_for_layouts(train: list[Layout]) -> None:
+    from assure.distinct import index_tests
+
+    batch = sample_layouts((16, 16), 32, 300, 22)  # the second lesson's first layouts
+    suite = [transformed(train[5], "transpose"), one_moved(train[800])]
+    flat = check_distinct(SPEC, batch.layouts() + suite).to_dict()
+    indexed = index_tests([batch, *suite])
+    assert check_distinct(SPEC, indexed).to_dict() == flat
+    assert check_distinct(train, indexed).to_dict()["kinds"] == flat["kinds"]
+    assert flat["kinds"]["exact"]["test_layouts"] == 300
+
+
+def test_an_index_built_for_other_near_settings_is_refused(train: list[Layout]) -> None:
+    from assure.distinct import index_tests
+
+    indexed = index_tests(train[:50], DistinctThresholds(near_jaccard=0.9))
+    with pytest.raises(InputError, match="near-duplicate settings"):
+        check_distinct(SPEC, indexed, DistinctThresholds(near_jaccard=0.8))
+    with pytest.raises(InputError, match="near-duplicate settings"):
+        check_distinct(SPEC, indexed, DistinctThresholds(near_jaccard=0.9),
+                       options=DistinctOptions(near=False))
+    assert check_distinct(SPEC, indexed, DistinctThresholds(near_jaccard=0.9)).n_test == 50

@@ -51,3 +51,26 @@ def test_matches_a_plain_bfs(seed, k, until):
             assert (fields[i][near] == ref[near]).all()
         else:
             assert (fields[i] == ref).all()
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 10_000), density=st.floats(0.0, 0.7))
+def test_solvability_is_the_wavefront_s_answer(seed, density):
+    # Connected components stand in for the wavefront: the same answer on every grid,
+    # including a blocked start or goal and a start on the goal.
+    rng = np.random.default_rng(seed)
+    blocked = rng.random((40, 8, 6)) < density
+    start = np.stack([rng.integers(0, 8, 40), rng.integers(0, 6, 40)], axis=1)
+    goal = np.stack([rng.integers(0, 8, 40), rng.integers(0, 6, 40)], axis=1)
+    goal[:5] = start[:5]
+    waves = shortest_lengths(blocked, start, goal) != UNREACHABLE
+    assert (is_solvable(blocked, start, goal) == waves).all()
+
+
+def test_solvability_does_not_leak_between_grids():
+    # Grid 0 is open; grid 1 walls its goal off. Labelled as one stack, a component must
+    # not run from one grid into the next.
+    blocked = np.zeros((2, 4, 4), dtype=bool)
+    blocked[1, 2, :] = True
+    ends = np.array([[0, 0], [0, 0]]), np.array([[3, 3], [3, 3]])
+    assert is_solvable(blocked, *ends).tolist() == [True, False]
