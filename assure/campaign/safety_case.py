@@ -27,15 +27,47 @@ def write_safety_case(ctx: CampaignContext, results: dict[str, Any],
     requirements = load_requirements(ctx.requirements_path)
     digest = sha256_file(ctx.out_dir / "results.json")
     evidence = judge_candidates(requirements, results, candidates, digest, code_fingerprint())
+    key = _case_key(ctx, evidence, baseline)
+    if _written_before(ctx, key):
+        return evidence  # a re-run of a finished campaign: the same judgement, on disk
     write_evidence(ctx.out_dir / "evidence.json", evidence)
     try:
         write_junit(ctx.out_dir / "junit.xml", evidence)
         # The diff reads the evidence just written, as `assure gate --baseline` would.
         diff = release_diff(ctx.out_dir, baseline, ctx.root) if baseline is not None else None
-        write_report_bundle(results, evidence, ffa, requirements, ctx.out_dir / "report.html",
-                            root=ctx.root, diff=diff)
+        bundle = write_report_bundle(results, evidence, ffa, requirements,
+                                     ctx.out_dir / "report.html", root=ctx.root, diff=diff)
     except BaseException:
         # A campaign that fails after judging leaves no evidence a gate could take.
         (ctx.out_dir / "evidence.json").unlink(missing_ok=True)
         raise
+    written = [ctx.out_dir / "evidence.json", ctx.out_dir / "junit.xml", *bundle]
+    ctx.store.put_meta(key, {p.name: sha256_file(p) for p in written})
     return evidence
+
+
+def _case_key(ctx: CampaignContext, evidence: CampaignEvidence,
+              baseline: str | Path | None) -> str:
+    """What the written safety case is a function of: the judgement (its creation time
+    aside), which names results.json's hash and so every input's; the FFA, the
+    requirements, the baseline's files and the code (part of every meta key)."""
+    judged = evidence.to_dict()
+    judged.pop("created", None)
+    for case in judged.get("cases") or []:
+        case.pop("created", None)
+    inputs = [judged, sha256_file(ctx.ffa_path), sha256_file(ctx.requirements_path),
+              str(ctx.root)]
+    if baseline is not None:
+        found = [Path(baseline) / name for name in ("evidence.json", "results.json")]
+        inputs += [str(baseline), *(sha256_file(f) if f.is_file() else None for f in found)]
+    return ctx.meta_key("safety-case", inputs)
+
+
+def _written_before(ctx: CampaignContext, key: str) -> bool:
+    """Every file of the safety case is on disk as this key wrote it, byte for byte (one
+    edited or removed since, and the whole case is written again)."""
+    made = ctx.store.get_meta(key)
+    if not isinstance(made, dict) or not made:
+        return False
+    return all((ctx.out_dir / name).is_file() and sha256_file(ctx.out_dir / name) == sha
+               for name, sha in made.items())
