@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections import Counter
+from typing import Any
 
 import numpy as np
 
@@ -21,15 +22,19 @@ Tags = dict[str, dict[str, tuple[str, ...]]]
 """Suite name -> layout label -> the layout's scenario tags."""
 
 
-def collect_runs(units: list[Unit], store: ResultStore, tags: Tags) -> list[RunRecord]:
-    """One record per (navigator, suite, shield, fault, mode), units in plan order."""
+def collect_runs(units: list[Unit], store: ResultStore, tags: Tags,
+                 stops: dict[tuple, dict[str, Any]] | None = None) -> list[RunRecord]:
+    """One record per (navigator, suite, shield, fault, mode), units in plan order;
+    ``stops``: the monitored runs' early-stop records (assure.campaign.early_stop)."""
     groups: dict[tuple, list[Unit]] = {}
     for unit in units:
         groups.setdefault(unit.run_key, []).append(unit)
-    return [_run_record(us, store, tags) for us in groups.values()]
+    return [_run_record(us, store, tags, (stops or {}).get(key))
+            for key, us in groups.items()]
 
 
-def _run_record(units: list[Unit], store: ResultStore, tags: Tags) -> RunRecord:
+def _run_record(units: list[Unit], store: ResultStore, tags: Tags,
+                early_stop: dict[str, Any] | None = None) -> RunRecord:
     parts = [store.get(u.store_key) for u in units]
     columns = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
     first = units[0]
@@ -52,7 +57,7 @@ def _run_record(units: list[Unit], store: ResultStore, tags: Tags) -> RunRecord:
         layout_labels=(tuple(str(v) for v in columns["layout"])
                        if first.kind == RunKind.SUITE else None),
         configuration=_configuration(first), risk=risk_record(first.risk),
-        conditions=first.conditions,
+        conditions=first.conditions, early_stop=early_stop,
     )
 
 

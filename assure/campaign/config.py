@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import fnmatch
 from pathlib import Path
 from typing import Any, Literal
 
@@ -15,6 +16,7 @@ from assure.campaign.config_base import (
     Strict,
     unique,
 )
+from assure.campaign.config_early import EarlyStopSection
 from assure.campaign.config_faults import FaultStudy
 from assure.campaign.config_rare import RareEventEntry
 from assure.campaign.risk_models import RiskDeclaration, ShieldItem, ShieldSpec, missing_message
@@ -190,6 +192,8 @@ class CampaignConfig(Strict):
     """The null-policy controls (null: none; the release policy may require them)."""
     rare_events: list[RareEventEntry] = []
     """Failure probabilities to estimate by importance sampling (assure.campaign.config_rare)."""
+    early_stop: EarlyStopSection | None = None
+    """Runs that may stop once their claims are decided (assure.campaign.config_early)."""
     output: str = "reports/latest"
     quick: Quick = Quick()
 
@@ -220,6 +224,7 @@ class CampaignConfig(Strict):
             if name not in suites:
                 raise ValueError(f"faults.suites: {name!r} is not one of the campaign's "
                                  f"suites ({', '.join(sorted(suites)) or 'none'}); add it there")
+        self._early_stop_not_paper()
         models = self.risk_models()
         for i, entry in enumerate(self.rare_events):
             if entry.shield is not None and entry.shield.has("risk") and (
@@ -230,6 +235,22 @@ class CampaignConfig(Strict):
                                  f'{{shield: {entry.shield}, assume: "wind=0.05", '
                                  "risk_delta: 0.06}")
         return self
+
+    def _early_stop_not_paper(self) -> None:
+        """No early-stop pattern matches a paper run of this campaign (its tables keep
+        their episodes)."""
+        if self.early_stop is None:
+            return
+        configs = [*(self.paper.configurations if self.paper else []),
+                   *(self.quick.configurations or [])]
+        for i, entry in enumerate(self.early_stop.runs):
+            for pattern in entry.suite:
+                hit = next((f"paper-{s}-{k}" for s, k in configs
+                            if fnmatch.fnmatchcase(f"paper-{s}-{k}", pattern)), None)
+                if hit:
+                    raise ValueError(f"early_stop.runs.{i}.suite: {pattern!r} matches the "
+                                     f"paper run {hit}; the paper's tables keep their full "
+                                     "episodes: name fault-study runs (e.g. fault-32-128)")
 
     def _declarations(self) -> list[tuple[str, ShieldMode, str]]:
         """(where, mode, canonical risk declaration) of every shield with the risk part."""

@@ -6,6 +6,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from assure.campaign.config import CampaignConfig, CandidateEntry, NavigatorEntry
+from assure.campaign.config_early import listed
 from assure.campaign.risk_models import ShieldSpec, missing_message, shield_specs
 from assure.campaign.units import Unit, split
 from assure.environment import environment_fingerprint
@@ -262,7 +263,10 @@ def _fault_units(
                                 "environment": environment_fingerprint(),
                                 "campaign_seed": cfg.seed, "deterministic": cfg.deterministic,
                                 "max_steps": cfg.max_steps}
-                    units += split(template, part.n, cfg.chunk)
+                    # A run that may stop early is cut at its looks (and flown in order).
+                    chunk = (cfg.early_stop.every if cfg.early_stop is not None
+                             and listed(cfg.early_stop, template) else cfg.chunk)
+                    units += split(template, part.n, chunk)
     return units
 
 

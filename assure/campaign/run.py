@@ -10,11 +10,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from assure.backends import get_backend
 from assure.campaign import analyses, provenance
 from assure.campaign.aggregate import collect_runs
 from assure.campaign.config import CampaignConfig, load_campaign
 from assure.campaign.context import CampaignContext
+from assure.campaign.early_stop import evaluate
 from assure.campaign.equivalence import deployment_equivalence
 from assure.campaign.plan import declared_candidates, plan_units, with_candidates
 from assure.campaign.preflight import OUTPUTS, preflight
@@ -24,7 +24,6 @@ from assure.campaign.store import ResultStore
 from assure.campaign.streams import Stream, on_stream, stream_record
 from assure.campaign.suites import prepare_suites
 from assure.campaign.training_logs import training_logs
-from assure.campaign.units import Unit, execute
 from assure.environment import environment, environment_fingerprint
 from assure.errors import InputError
 from assure.fingerprint import code_fingerprint
@@ -102,9 +101,10 @@ def _run(
     with _phase(progress, "suites"):
         suites = prepare_suites(ctx)
         units, plan_notes = plan_units(ctx.cfg, ctx.root, suites.prepared, ctx.quick)
-    n_run = _evaluate(ctx, units, backend, workers, progress)
-    plan_notes = [*plan_notes, *_store_notes(ctx.store)]
-    records = collect_runs(units, ctx.store, suites.tags)
+    flown = evaluate(ctx, units, backend, workers, progress)
+    n_run = flown.n_run
+    plan_notes = [*plan_notes, *flown.notes, *_store_notes(ctx.store)]
+    records = collect_runs(flown.used, ctx.store, suites.tags, flown.stops)
     with _phase(progress, "coverage"):
         cover = analyses.coverage(ctx, suites.prepared)
     with _phase(progress, "distinctness"):
@@ -136,23 +136,6 @@ def _run(
     with _phase(progress, "safety case"):
         evidence = write_safety_case(ctx, results, candidates, baseline)
     return CampaignOutcome(ctx.out_dir, results, evidence, list(notes), n_run)
-
-
-def _evaluate(
-    ctx: CampaignContext, units: list[Unit], backend: str | None, workers: int | None,
-    progress: Progress | None,
-) -> int:
-    """Run the units the store does not hold yet; returns how many ran."""
-    done = ctx.store.done_keys()
-    pending = [u for u in units if u.store_key not in done]
-    run_units = get_backend(backend or ctx.cfg.backend)
-    report = progress or (lambda *_: None)
-    report("evaluate", 0, len(pending))
-    finished = run_units(execute, pending, workers or ctx.cfg.workers)
-    for i, (unit, columns) in enumerate(finished, start=1):
-        ctx.store.put(unit.store_key, unit.spec(), columns)
-        report("evaluate", i, len(pending))
-    return len(pending)
 
 
 @contextmanager

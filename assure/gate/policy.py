@@ -60,6 +60,14 @@ class PaperMinimum(Strict):
     """Fewest episodes of each."""
 
 
+class EarlyStopAllowance(Strict):
+    """The study's runs on random layouts may stop before ``episodes`` once their claims are
+    decided by the anytime-valid bound (assure.safety.early_stop), looked at every ``every``
+    episodes; the gate re-derives each stop from the run's outcomes."""
+
+    every: int = Field(ge=1)
+
+
 class FaultMinimum(Strict):
     configurations: Configurations = Field(min_length=1)
     """Random-layout configurations of the study (``fault-S-K`` runs)."""
@@ -68,6 +76,8 @@ class FaultMinimum(Strict):
     episodes: int = Field(ge=1)
     suites: dict[str, list[str]] = {}
     """Suite name -> the settings it is flown under (``fault-<suite>`` runs)."""
+    early_stop: EarlyStopAllowance | None = None
+    """None: every run flies ``episodes``; else a run may stop early by this rule."""
 
 
 class FalsificationMinimum(Strict):
@@ -313,6 +323,12 @@ def _looser_campaign(a: MinimumCampaign, b: MinimumCampaign) -> list[str]:
         old, new = getattr(b, what), getattr(a, what)
         if old is not None and (new is None or _asks_less(new, old)):
             found.append(f"{what} dropped or reduced")
+    if a.faults is not None and a.faults.early_stop is not None and (
+            b.faults is None or a.faults.early_stop != b.faults.early_stop):
+        found.append(f"faults: early stop allowed (a look every {a.faults.early_stop.every} "
+                     "episodes) where the release's policy "
+                     + ("allows none" if b.faults is None or b.faults.early_stop is None
+                        else f"looks every {b.faults.early_stop.every}"))
     return found
 
 

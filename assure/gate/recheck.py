@@ -112,13 +112,29 @@ def plan_mismatches(units: list[Any], results: CampaignResults) -> list[str]:
             label = " | ".join(map(str, key[:4]))
             found.append(f"re-execution: the campaign's plan has run {label}; results.json "
                          "lacks it: the results were edited")
-        elif len(run.outcomes) != n:
+        elif len(run.outcomes) != n and not _stopped_at(run, n):
             found.append(f"re-execution: results.json run {run.label} holds "
                          f"{len(run.outcomes)} episodes, the campaign's plan {n}: the results "
                          "were edited")
     found += [f"re-execution: results.json run {r.label} is not in the campaign's plan: the "
               "results were edited" for k, r in records.items() if k not in planned]
     return found
+
+
+def _stopped_at(run: RunRecord, planned: int) -> bool:
+    """A run that says it stopped early, of the plan's length, before its end (whether the
+    stop is the one its outcomes give is audited with the policy: assure.gate.shortfalls)."""
+    stop = run.early_stop or {}
+    return (run.stopped_early and stop.get("planned") == planned
+            and stop.get("episodes") == len(run.outcomes) < planned)
+
+
+def flown_units(units: list[Any], results: CampaignResults) -> list[Any]:
+    """The plan's units a run flew: a run stopped early flew none past its stop."""
+    records = _records(results)
+    return [u for u in units if not (
+        (run := records.get(u.run_key)) is not None and run.stopped_early
+        and u.start >= len(run.outcomes))]
 
 
 def _records(results: CampaignResults) -> dict[tuple, RunRecord]:
@@ -131,6 +147,7 @@ def recheck(units: list[Any], results: CampaignResults, required_runs: set[str],
     """Re-run one unit of each required run, then random ones within the budget."""
     nonce = options.nonce or secrets.token_hex(16)
     rng = random.Random(nonce)
+    units = flown_units(units, results)
     by_run: dict[str, list[Any]] = {}
     for unit in units:
         by_run.setdefault(unit_label(unit), []).append(unit)

@@ -8,6 +8,7 @@ source of the bar.
 
 from __future__ import annotations
 
+import fnmatch
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
@@ -20,6 +21,7 @@ from assure.results.candidate import Candidate
 from assure.results.conditions import MoveMode
 from assure.results.layout_source import SuiteFile
 from assure.results.records import RunKind, RunRecord
+from assure.safety.early_stop import audit
 from assure.shield.modes import ShieldMode
 
 
@@ -36,6 +38,7 @@ def shortfalls(policy: ReleasePolicy, results: CampaignResults, cand: Candidate,
     found += _paper(policy, results, cand)
     found += _suites(policy, results, cand)
     found += _faults(policy, results, cand)
+    found += _early_stops(policy, results, cand)
     found += _falsification(policy, results, cand)
     found += _controls(policy, results, cand)
     return found
@@ -210,13 +213,58 @@ def _faults(policy: ReleasePolicy, results: CampaignResults, cand: Candidate) ->
     found = []
     for where, settings, episodes in parts:
         have = {r.fault for r in mine if r.configuration == where
-                and r.counts.episodes >= episodes}
+                and (r.counts.episodes >= episodes or _allowed_stop(policy, r, episodes))}
         lacking = [s for s in settings if s not in have]
         if lacking:
             found.append(f"campaign: fault study on {where} behind {cand.shield}: no run of "
                          f"{len(lacking)} setting(s) the policy asks for ({', '.join(lacking[:4])}"
                          f"{', ...' if len(lacking) > 4 else ''}) with at least {episodes} "
                          "episode(s)")
+    return found
+
+
+def _allowed_stop(policy: ReleasePolicy, run: RunRecord, episodes: int) -> bool:
+    """A fault run the policy lets stop early, stopped by the rule its outcomes give,
+    planned at the policy's episodes at least."""
+    study = policy.spec.campaign.faults
+    allow = study.early_stop if study is not None else None
+    if allow is None or not run.stopped_early or run.size is None:
+        return False
+    record, why = audit(run.to_dict())
+    return (record is not None and not why and record.every == allow.every
+            and record.planned >= episodes)
+
+
+def _early_stops(policy: ReleasePolicy, results: CampaignResults, cand: Candidate
+                 ) -> list[str]:
+    """Every run of the candidate that stopped early: by the rule its own outcomes give,
+    a fault-study run on random layouts, allowed by the policy, compared by no rule."""
+    study = policy.spec.campaign.faults
+    allow = study.early_stop if study is not None else None
+    found = []
+    for run in _own(results.runs + results.faults, cand):
+        if run.early_stop is None:
+            continue
+        record, why = audit(run.to_dict())
+        if why or record is None:
+            found.append(f"campaign: {why or 'run ' + run.label + ': no early-stop record'}")
+            continue
+        if not record.stopped:
+            continue
+        said = f"campaign: {run.label} stopped early after {record.episodes} of " \
+               f"{record.planned} episodes"
+        if run.kind is not RunKind.FAULT:
+            found.append(f"{said}; only fault-study runs may stop early")
+        elif allow is None:
+            found.append(f"{said}; the policy allows no early stop (campaign.faults."
+                         "early_stop): fly it in full")
+        elif record.every != allow.every:
+            found.append(f"{said} looking every {record.every}; the policy allows early "
+                         f"stop with a look every {allow.every}")
+        for rule in policy.spec.comparisons.runs:
+            if fnmatch.fnmatchcase(run.suite, rule.suite):
+                found.append(f"{said}; the policy compares {rule.suite} on at least "
+                             f"{rule.min_episodes} episodes: fly it in full")
     return found
 
 

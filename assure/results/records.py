@@ -60,7 +60,7 @@ IDENTITY = ("kind", "navigator", "shield", "fault", "suite", "size", "n_obstacle
 COUNTS = tuple(f.name for f in fields(Counts))
 EPISODES = ("lengths", "outcomes")
 OPTIONAL = ("tags_outcomes", "layout_source", "layout_labels", "configuration", "risk",
-            "conditions")
+            "conditions", "early_stop")
 
 
 @dataclass(frozen=True)
@@ -99,6 +99,15 @@ class RunRecord:
     conditions: RunConditions | None = None
     """Step limit, move mode, random-stream derivation, fault and shield it flew under
     (None only in results written before they were recorded: such a run pairs with none)."""
+    early_stop: dict[str, Any] | None = None
+    """A run the campaign monitored for early stop (assure.safety.early_stop.EarlyStop):
+    the looks, the episodes planned and flown, each claim's decision and bound. None: a
+    fixed-n run."""
+
+    @property
+    def stopped_early(self) -> bool:
+        """Whether it says it stopped before its planned episodes (audited elsewhere)."""
+        return self.early_stop is not None and self.early_stop.get("stopped") is True
 
     @property
     def pairing_key(self) -> tuple[str, RunConditions | None]:
@@ -137,6 +146,8 @@ class RunRecord:
                 out[key] = getattr(self, key)
         if self.conditions is not None:
             out["conditions"] = self.conditions.to_dict()
+        if self.early_stop is not None:
+            out["early_stop"] = self.early_stop
         return out
 
     @classmethod
@@ -166,7 +177,7 @@ class RunRecord:
                    str(data.get("layout_source", "")),
                    tuple(labels) if labels is not None else None,
                    _optional_text(data, "configuration", where), _risk(data, where),
-                   _conditions(data, where))
+                   _conditions(data, where), _early_stop(data, where))
 
 
 def _conditions(data: dict[str, Any], where: str) -> RunConditions | None:
@@ -194,4 +205,16 @@ def _risk(data: dict[str, Any], where: str) -> dict[str, Any] | None:
                                   and {"assume", "delta", "fallback"} <= set(value)):
         raise InputError(f"{where}: run field 'risk' = {value!r}: must hold assume, delta "
                          "and fallback; re-run the campaign")
+    return value
+
+
+def _early_stop(data: dict[str, Any], where: str) -> dict[str, Any] | None:
+    """The early-stop record's shape (its content is audited against the outcomes by the
+    criteria and the gate: assure.safety.early_stop.audit)."""
+    value = data.get("early_stop")
+    if value is not None and not (isinstance(value, dict) and isinstance(
+            value.get("claims"), list) and {"stopped", "every", "planned", "episodes"}
+            <= set(value)):
+        raise InputError(f"{where}: run field 'early_stop' = {value!r}: must hold stopped, "
+                         "every, planned, episodes and claims; re-run the campaign")
     return value

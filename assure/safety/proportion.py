@@ -22,6 +22,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from assure.rare.sequential import ConfidenceSequence
 from assure.safety.criteria import (
     DEPLOYED,
     candidate_shield,
@@ -33,6 +34,7 @@ from assure.safety.criteria import (
     run_label,
     select_runs,
 )
+from assure.safety.early_stop import METHOD, audit, claim_of
 from assure.safety.evidence import EvidenceItem, Verdict
 from assure.safety.requirements import Proportion, Requirement
 from assure.safety.stats import format_probability, lower_bound, upper_bound
@@ -127,18 +129,31 @@ def _check_group(req: Requirement, crit: Proportion, key: tuple[str, ...],
         per_run.append((events, trials))
     k, n = sum(e for e, _ in per_run), sum(t for _, t in per_run)
     level = claim_level(crit, family)
+    audits = [audit(r) for r in runs]
+    forged = next((why for _, why in audits if why), "")
+    if forged:
+        return _item(req, crit, key, "no-evidence", forged, inputs=inputs)
+    monitored = [rec for rec, _ in audits if rec is not None]
     details = {"group": dict(zip(crit.group_by, key, strict=True)), "events": k, "trials": n,
                "confidence": level, "family": {"claims": family, "confidence": crit.confidence,
                                                "method": "bonferroni"},
                "runs": [_run_detail(r, e, t) for r, (e, t) in zip(runs, per_run, strict=True)]}
+    if monitored:
+        details["early_stop"] = [{"label": run_label(r), **rec.to_dict()}
+                                 for r, (rec, _) in zip(runs, audits, strict=True) if rec]
+        details["method"] = METHOD
     if n <= 0 or any(t < 0 or e < 0 or e > t for e, t in per_run):
         why = f"no {crit.trial_label}" if n == 0 else f"counts inconsistent ({k} of {n})"
         return _item(req, crit, key, "no-evidence", why, details=details, inputs=inputs)
     kinds = [designed(r) for r in runs]
     drawn = [(e, t) for (e, t), d in zip(per_run, kinds, strict=True) if not d]
     suites = sorted({run_key(r, "suite") for r, d in zip(runs, kinds, strict=True) if d})
-    return _judge(req, crit, key, _Tally(k, n, per_run, drawn, suites, level, family), details,
-                  inputs)
+    # A monitored run was looked at: only the anytime-valid bound holds for it, stopped or
+    # not; the trial minima give way for runs stopped on this very claim.
+    stopped = [rec for rec in monitored if rec.stopped]
+    waived = bool(stopped) and all(claim_of(rec, crit, level) for rec in stopped)
+    tally = _Tally(k, n, per_run, drawn, suites, level, family, bool(monitored), waived)
+    return _judge(req, crit, key, tally, details, inputs)
 
 
 def _suite_gap(crit: Proportion, runs: list[dict[str, Any]]) -> str:
@@ -175,6 +190,11 @@ class _Tally:
     level: float
     """Confidence of this claim (the criterion's, made family-wise)."""
     family: int
+    sequential: bool = False
+    """A run of the group was monitored (assure.safety.early_stop): its bound is the
+    anytime-valid one, not Clopper-Pearson's."""
+    waived: bool = False
+    """A run stopped early on this claim: the trial minima do not apply to the group."""
 
     @property
     def k_drawn(self) -> int:
@@ -192,7 +212,12 @@ def _judge(req: Requirement, crit: Proportion, key: tuple[str, ...], tally: _Tal
     bound = None
     if tally.n_drawn > 0:
         kd, nd = tally.k_drawn, tally.n_drawn
-        bound = upper_bound(kd, nd, tally.level) if upper else lower_bound(kd, nd, tally.level)
+        if tally.sequential:
+            lo, hi = ConfidenceSequence(1.0 - tally.level).bounds(kd, nd)
+            bound = hi if upper else lo
+        else:
+            bound = (upper_bound(kd, nd, tally.level) if upper
+                     else lower_bound(kd, nd, tally.level))
     contrary = _contrary(crit, k, rate)
     short = _short(crit, tally, bound)
     verdict: Verdict = "fails" if contrary else ("no-evidence" if short else "holds")
@@ -222,9 +247,9 @@ def _short(crit: Proportion, tally: _Tally, bound: float | None) -> str:
     n_runs, n, fewest = len(tally.per_run), tally.n, min(t for _, t in tally.per_run)
     if n_runs < crit.min_runs:
         return f"only {n_runs} run(s), {crit.min_runs} needed"
-    if fewest < crit.min_trials_per_run:
+    if fewest < crit.min_trials_per_run and not tally.waived:
         return f"a run has only {fewest:,} {crit.trial_label}, {crit.min_trials_per_run:,} needed"
-    if n < (crit.min_trials or 0):
+    if n < (crit.min_trials or 0) and not tally.waived:
         return f"only {n:,} {crit.trial_label}, {crit.min_trials:,} needed"
     if bound is None:  # designed suites only: counts, judged by _contrary; no bound to show
         if crit.max_upper is not None or crit.min_lower is not None:
@@ -260,7 +285,11 @@ def _sentence(crit: Proportion, tally: _Tally, rate: float, bound: float | None,
             family = (f" family-wise over {tally.family} claims (each at {_level(tally.level)}, "
                       "Bonferroni)")
         level = f"{crit.confidence:.0%}" if tally.family > 1 else _level(tally.level)
-        parts.append(f"{head}: {crit.subject} {claim} at {level}{family}")
+        how = ""
+        if tally.sequential:
+            how = (" (anytime-valid: the confidence sequence of a run "
+                   f"{'stopped early' if tally.waived else 'monitored for early stop'})")
+        parts.append(f"{head}: {crit.subject} {claim} at {level}{family}{how}")
     if tally.suites:
         kd, nd = tally.k - tally.k_drawn, tally.n - tally.n_drawn
         parts.append(f"{kd:,} {crit.event_label} in {nd:,} {crit.trial_label} of designed "
