@@ -83,6 +83,15 @@ faults:                   # where the shield's guarantee ends (paper Sect. 6.2.1
   suite_settings: [sensor-miss=0.01, wind=0.05, gps-noise=1, phantom=0.05,
                    sensor-burst=0.01, anomaly-noise=0.5, anomaly-dropout=0.3, anomaly-stuck=0.3]
 
+early_stop:               # sequential claims (docs/rare.md, "Sequential claims in the campaign")
+  # The fault study's 32/128 runs fly 100 episodes at a time and stop at the first look at
+  # which the anytime-valid bound decides every claim that reads them (REQ-007, REQ-008 on
+  # the deployed shield; a count limit such as REQ-009's or REQ-016's keeps a run flying).
+  # A monitored run is judged by that bound, stopped or not; the paper runs never stop.
+  every: 100
+  runs:
+    - {suite: [fault-32-128]}
+
 falsification:            # minimal layouts on which each navigator fails
   navigators: [policies/ppo, policies/ppo-lstm-8]
   shield: "off"

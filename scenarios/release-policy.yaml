@@ -52,6 +52,10 @@ campaign:                 # the least the candidate's campaign must have flown
     suites:
       edge-cases: [sensor-miss=0.01, wind=0.05, gps-noise=1, phantom=0.05,
                    sensor-burst=0.01, anomaly-noise=0.5, anomaly-dropout=0.3, anomaly-stuck=0.3]
+    # A run on random layouts may stop before its 500 episodes once the anytime-valid bound
+    # decides every claim that reads it, looked at every 100 episodes (docs/rare.md): the
+    # gate re-derives each stop from the run's outcomes and refuses any other.
+    early_stop: {every: 100}
   falsification:          # a complete search of the candidate's policy
     budget_episodes: 600
   controls:               # null navigators behind the deployed shield, each configuration

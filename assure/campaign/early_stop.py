@@ -12,14 +12,18 @@ backend or a resume.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import re
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from assure.backends import get_backend
+from assure.campaign.config import CampaignConfig
 from assure.campaign.config_early import listed
 from assure.campaign.context import CampaignContext
 from assure.campaign.units import Unit, execute
+from assure.results.candidate import Candidate
 from assure.results.layout_source import RandomLayouts
 from assure.safety import load_requirements
 from assure.safety.criteria import groups, select_runs
@@ -45,7 +49,14 @@ def monitored_runs(ctx: CampaignContext, units: list[Unit]
                    ) -> tuple[dict[RunKey, list[Claim]], list[str]]:
     """The listed runs some decidable claim reads, with those claims; and notes on the
     listed runs that fly their full episodes, and why."""
-    section = ctx.cfg.early_stop
+    return monitored_claims(ctx.cfg, ctx.requirements_path, ctx.candidates, units)
+
+
+def monitored_claims(cfg: CampaignConfig, requirements: Path, candidates: Sequence[Candidate],
+                     units: list[Unit]) -> tuple[dict[RunKey, list[Claim]], list[str]]:
+    """:func:`monitored_runs` from the config, the requirements file and the candidates
+    (what a plan alone gives: benchmarks/early_stop_saving.py)."""
+    section = cfg.early_stop
     if section is None:
         return {}, []
     firsts: dict[RunKey, Unit] = {}
@@ -60,9 +71,9 @@ def monitored_runs(ctx: CampaignContext, units: list[Unit]
     key_of = {id(run): key for key, run in planned.items()}
     claims: dict[RunKey, list[Claim]] = {key: [] for key in listed_keys}
     blocked: dict[RunKey, str] = {}
-    criteria = [c for req in load_requirements(ctx.requirements_path).requirements
+    criteria = [c for req in load_requirements(requirements).requirements
                 for c in req.criteria if isinstance(c, Proportion)]
-    for view in _views(ctx, planned):
+    for view in _views(candidates, planned):
         for crit in criteria:
             selected = select_runs(view, crit.select)
             grouped = groups(crit, selected)
@@ -82,14 +93,16 @@ def monitored_runs(ctx: CampaignContext, units: list[Unit]
                                   claim_level(crit, family))
                     if claim not in claims[key]:
                         claims[key].append(claim)
+    for key in listed_keys:  # no look before its end: a fixed-n run, judged as one
+        if not looks(section.every, max(u.stop for u in units if u.run_key == key)):
+            blocked.setdefault(key, f"it ends before its first look (every {section.every})")
     found = {key: c for key, c in claims.items() if c and key not in blocked}
     notes = [f"early stop: {len(found)} run(s) monitored (a look every {section.every} "
              "episodes)"]
     held = [key for key in listed_keys if key in blocked]
     if held:
-        notes.append(f"early stop: {len(held)} listed run(s) fly their full episodes as a "
-                     f"claim that reads them is fixed-n, e.g. {_label(held[0])}: "
-                     f"{blocked[held[0]]}")
+        notes.append(f"early stop: {len(held)} listed run(s) fly their full episodes as "
+                     f"fixed-n runs, e.g. {_label(held[0])}: {blocked[held[0]]}")
     unread = [key for key in listed_keys if key not in found and key not in blocked]
     if unread:
         notes.append(f"early stop: {len(unread)} listed run(s) fly their full episodes as no "
@@ -101,14 +114,15 @@ def _label(key: RunKey) -> str:
     return " | ".join(map(str, key[:4]))
 
 
-def _views(ctx: CampaignContext, planned: dict[RunKey, dict[str, Any]]) -> list[dict]:
+def _views(candidates: Sequence[Candidate], planned: dict[RunKey, dict[str, Any]]
+           ) -> list[dict]:
     """The results as each candidate will be judged on them (assure.safety.case)."""
     runs = [r for r in planned.values() if r["kind"] != "fault"]
     faults = [r for r in planned.values() if r["kind"] == "fault"]
-    if not ctx.candidates:
+    if not candidates:
         return [{"runs": runs, "faults": faults}]
     return [{"candidate": c.to_dict(), "runs": [r for r in runs if c.owns(r)],
-             "faults": [r for r in faults if c.owns(r)]} for c in ctx.candidates]
+             "faults": [r for r in faults if c.owns(r)]} for c in candidates]
 
 
 def _undecidable(crit: Proportion, members: list[dict[str, Any]]) -> str:
@@ -119,8 +133,6 @@ def _undecidable(crit: Proportion, members: list[dict[str, Any]]) -> str:
         return "has a count or point limit (fixed-n)"
     if len(members) > 1:
         return f"pools {len(members)} runs in one claim"
-    import re
-
     keys = set(re.findall(r"[a-z_][a-z0-9_]*", f"{crit.events} {crit.trials}"))
     if not keys <= set(PREFIX_KEYS):
         return f"counts {', '.join(sorted(keys - set(PREFIX_KEYS)))}, not per episode"

@@ -7,9 +7,11 @@ the code a campaign runs, whatever its seed scheme.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 from assure.campaign.config import load_campaign
+from assure.campaign.early_stop import monitored_claims
 from assure.campaign.plan import PreparedSuite, plan_units, with_candidates
 from assure.campaign.units import Unit, execute
 from assure.errors import InputError
@@ -17,6 +19,7 @@ from assure.fileio import input_path, sha256_file
 from assure.gate.recheck import register_executor
 from assure.results.campaign_results import CampaignResults
 from assure.results.candidate import Candidate
+from assure.safety import default_requirements_path
 from assure.world.suite import load_suite
 
 
@@ -34,7 +37,13 @@ def replan(folder: Path, root: Path, results: CampaignResults) -> list[Unit]:
         suites.append(PreparedSuite(entry.name, path, sha256_file(path),
                                     len(load_suite(path))))
     units, _ = plan_units(cfg, root, suites, results.quick)
-    return units
+    if cfg.early_stop is None:
+        return units
+    reqs = input_path(cfg.requirements, root) if cfg.requirements else \
+        default_requirements_path()
+    candidates = [Candidate.from_dict(c) for c in results.candidates]
+    monitored, _ = monitored_claims(cfg, reqs, candidates, units)
+    return [replace(u, monitored=True) if u.run_key in monitored else u for u in units]
 
 
 def register() -> None:

@@ -66,6 +66,11 @@ class Unit:
     carries the models to its worker (None for ``none``). Not part of the key or the spec:
     ``fault`` is."""
 
+    monitored: bool = field(default=False, compare=False, repr=False)
+    """A unit of a run the campaign monitors for early stop (assure.campaign.early_stop):
+    set by the gate's re-plan, which checks results.json records the stop's monitoring.
+    Not part of the key or the spec."""
+
     def __post_init__(self) -> None:
         if self.faults is None and self.fault != "none":  # a unit made outside the plan
             object.__setattr__(self, "faults", parse_faults(self.fault))
@@ -75,7 +80,8 @@ class Unit:
         return (self.navigator, self.suite, self.shield, self.fault, self.deterministic)
 
     def spec(self) -> dict[str, Any]:
-        out = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "faults"}
+        out = {f.name: getattr(self, f.name) for f in fields(self)
+               if f.name not in ("faults", "monitored")}
         out["source"] = self.source.to_dict()
         return out
 

@@ -105,9 +105,16 @@ def plan_mismatches(units: list[Any], results: CampaignResults) -> list[str]:
     planned: dict[tuple, int] = {}
     for unit in units:
         planned[unit.run_key] = max(planned.get(unit.run_key, 0), unit.stop)
+    monitored = {u.run_key for u in units if getattr(u, "monitored", False)}
     found = []
     for key, n in planned.items():
         run = records.get(key)
+        if run is not None and (key in monitored) != (run.early_stop is not None):
+            said = ("monitors run {0} for early stop; results.json holds no early-stop "
+                    "record for it" if key in monitored else "flies run {0} in full; "
+                    "results.json gives it an early-stop record").format(run.label)
+            found.append(f"re-execution: the campaign's plan {said}: the results were "
+                         "edited")
         if run is None:
             label = " | ".join(map(str, key[:4]))
             found.append(f"re-execution: the campaign's plan has run {label}; results.json "

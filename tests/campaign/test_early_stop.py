@@ -170,6 +170,14 @@ def test_a_resumed_campaign_reaches_the_same_stop(stopped, tmp_path):
     assert sorted(map(key, again["faults"])) == sorted(map(key, one["faults"]))
 
 
+def test_a_run_ending_before_its_first_look_is_a_fixed_n_run(tmp_path):
+    """No look, no optional stop: judged by the fixed-n bound, no record (a --quick run's
+    50-episode fault runs under the default's look every 100)."""
+    results = _run(tmp_path, "late", early={"every": PLANNED, "runs": [{"suite": ["fault-*"]}]})
+    assert all(r["episodes"] == PLANNED and "early_stop" not in r for r in results["faults"])
+    assert any("ends before its first look" in n for n in results["notes"])
+
+
 def test_without_the_section_every_run_flies_in_full(tmp_path):
     results = _run(tmp_path, "full")
     assert all(r["episodes"] == PLANNED and "early_stop" not in r for r in results["faults"])

@@ -205,6 +205,17 @@ def test_re_execution_accepts_a_stopped_run_and_skips_its_unflown_units(project,
     flown = flown_units(units, results)
     cut = [u for u in units if u not in flown]
     assert cut and all(u.fault == "wind=0.1" and u.start >= _stop(data) for u in cut)
+    assert [u.run_key for u in units if u.monitored] == [
+        u.run_key for u in units if u.fault == "wind=0.1" and u.shield == "mask"]
+    bare = copy.deepcopy(data)  # the record dropped, so the narrower fixed-n bound applies
+    del _run(bare, "wind=0.1")["early_stop"]
+    assert any("monitors run policies/tiny | fault-8-6 | mask | wind=0.1 for early stop; "
+               "results.json holds no early-stop record" in line
+               for line in plan_mismatches(units, CampaignResults.from_dict(bare)))
+    added = copy.deepcopy(data)
+    _run(added, "wind=0.2")["early_stop"] = _run(data, "wind=0.1")["early_stop"]
+    assert any("flies run policies/tiny | fault-8-6 | mask | wind=0.2 in full" in line
+               for line in plan_mismatches(units, CampaignResults.from_dict(added)))
     forged = copy.deepcopy(data)
     _cut(_run(forged, "wind=0.2"), 40)  # cut, no stop recorded: the plan says 120
     assert any("holds 40 episodes, the campaign's plan 120" in line
