@@ -1,11 +1,12 @@
 """Sequential claims in the campaign: fly a listed run chunk by chunk, stop once decided.
 
-The plan cuts every run the config's ``early_stop:`` section lists into units of ``every``
-episodes (assure.campaign.plan). :func:`monitored_runs` finds the claims that read each
-(the proportion criteria of the campaign's requirements, as the candidates will be judged);
-:func:`evaluate` then flies the other units as before and the monitored runs' units in
-episode order, a wave at a time, looking after each unit: a run whose claims are all
-decided (assure.safety.early_stop) flies no further unit. Every decision reads the stored
+:func:`monitored_claims` finds, for every run the config's ``early_stop:`` section lists,
+the claims that read it (the proportion criteria of the campaign's requirements, as the
+candidates will be judged); the plan cuts each run some decidable claim reads into units
+of ``every`` episodes (assure.campaign.plan), and :func:`evaluate` flies the other units
+as before and the monitored runs' units in episode order, a wave at a time, looking after
+each unit: a run whose claims are all decided (assure.safety.early_stop) flies no further
+unit. Every decision reads the stored
 columns of units in episode order, so it is the same whatever the worker count, the
 backend or a resume.
 """
@@ -191,9 +192,10 @@ class Evaluated:
 
 
 def evaluate(ctx: CampaignContext, units: list[Unit], backend: str | None,
-             workers: int | None, progress: Callable[[str, int, int], None] | None
-             ) -> Evaluated:
-    """Run the units the store does not hold yet, a monitored run's only until decided."""
+             workers: int | None, progress: Callable[[str, int, int], None] | None,
+             run: Callable[[Unit], dict[str, Any]] = execute) -> Evaluated:
+    """Run the units the store does not hold yet, a monitored run's only until decided;
+    ``run`` evaluates one unit (the campaign's ``execute``)."""
     monitored, notes = monitored_runs(ctx, units)
     every = ctx.cfg.early_stop.every if ctx.cfg.early_stop else 0
     runs = {key: _Monitor([u for u in units if u.run_key == key], claims, every)
@@ -210,7 +212,7 @@ def evaluate(ctx: CampaignContext, units: list[Unit], backend: str | None,
         wave += [u for u in (m.advance(ctx.store, done) for m in runs.values()) if u]
         if not wave:
             break
-        for unit, columns in run_units(execute, wave, workers or ctx.cfg.workers):
+        for unit, columns in run_units(run, wave, workers or ctx.cfg.workers):
             ctx.store.put(unit.store_key, unit.spec(), columns)
             done.add(unit.store_key)
             n_run += 1

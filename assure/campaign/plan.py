@@ -6,7 +6,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from assure.campaign.config import CampaignConfig, CandidateEntry, NavigatorEntry
-from assure.campaign.config_early import listed
+from assure.campaign.early_stop import monitored_claims
 from assure.campaign.risk_models import ShieldSpec, missing_message, shield_specs
 from assure.campaign.units import Unit, split
 from assure.environment import environment_fingerprint
@@ -17,6 +17,7 @@ from assure.navigators.manifest import MANIFEST, manifest_path
 from assure.navigators.registry import navigator_source
 from assure.results.candidate import Candidate
 from assure.results.layout_source import LayoutSource, RandomLayouts, SuiteFile
+from assure.safety import default_requirements_path
 from assure.shield.faults import parse_faults
 from assure.shield.modes import ShieldMode
 from assure.shield.risk_declaration import risk_record
@@ -168,7 +169,7 @@ def plan_units(
                                suite.n_layouts, cfg.chunk)
     units += _control_units(cfg, root, quick, {u.run_key for u in units})
     units += _fault_units(cfg, navigators, quick, root, suites)
-    return units, notes
+    return _cut_at_looks(cfg, root, units), notes
 
 
 def _control_units(cfg: CampaignConfig, root: Path, quick: bool, planned: set[tuple]
@@ -263,11 +264,28 @@ def _fault_units(
                                 "environment": environment_fingerprint(),
                                 "campaign_seed": cfg.seed, "deterministic": cfg.deterministic,
                                 "max_steps": cfg.max_steps}
-                    # A run that may stop early is cut at its looks (and flown in order).
-                    chunk = (cfg.early_stop.every if cfg.early_stop is not None
-                             and listed(cfg.early_stop, template) else cfg.chunk)
-                    units += split(template, part.n, chunk)
+                    units += split(template, part.n, cfg.chunk)
     return units
+
+
+def _cut_at_looks(cfg: CampaignConfig, root: Path, units: list[Unit]) -> list[Unit]:
+    """Each run the campaign monitors for early stop cut into units at its looks (it flies
+    them in order: assure.campaign.early_stop); the other runs as they were."""
+    if cfg.early_stop is None:
+        return units
+    reqs = root / cfg.requirements if cfg.requirements else default_requirements_path()
+    candidates = [Candidate(c.policy.rstrip("/"), c.shield, c.deployment, c.risk)
+                  for c in cfg.candidates]
+    monitored, _ = monitored_claims(cfg, reqs, candidates, units)
+    every, out, seen = cfg.early_stop.every, [], set()
+    for unit in units:
+        if unit.run_key not in monitored:
+            out.append(unit)
+        elif unit.run_key not in seen:  # the run's units replaced, where its first stood
+            seen.add(unit.run_key)
+            n = max(u.stop for u in units if u.run_key == unit.run_key)
+            out += [replace(unit, start=i, stop=min(i + every, n)) for i in range(0, n, every)]
+    return out
 
 
 def prepared_from_file(name: str, path: Path, n_layouts: int) -> PreparedSuite:

@@ -24,6 +24,7 @@ from assure.campaign.store import ResultStore
 from assure.campaign.streams import Stream, on_stream, stream_record
 from assure.campaign.suites import prepare_suites
 from assure.campaign.training_logs import training_logs
+from assure.campaign.units import execute
 from assure.environment import environment, environment_fingerprint
 from assure.errors import InputError
 from assure.fingerprint import code_fingerprint
@@ -101,7 +102,7 @@ def _run(
     with _phase(progress, "suites"):
         suites = prepare_suites(ctx)
         units, plan_notes = plan_units(ctx.cfg, ctx.root, suites.prepared, ctx.quick)
-    flown = evaluate(ctx, units, backend, workers, progress)
+    flown = evaluate(ctx, units, backend, workers, progress, execute)
     n_run = flown.n_run
     plan_notes = [*plan_notes, *flown.notes, *_store_notes(ctx.store)]
     records = collect_runs(flown.used, ctx.store, suites.tags, flown.stops)

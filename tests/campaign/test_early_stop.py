@@ -110,6 +110,18 @@ def test_a_run_whose_claim_is_not_decided_flies_its_full_episodes(stopped):
     assert undecided["early_stop"]["claims"][0]["decision"] is None
 
 
+def test_only_monitored_runs_are_cut_at_their_looks(tmp_path):
+    from assure.campaign.plan import plan_units
+
+    cfg = load_campaign(_campaign(tmp_path, early=EARLY))
+    units, _ = plan_units(cfg, tmp_path, [], False)
+    sizes = {}
+    for u in units:
+        sizes.setdefault((u.shield, u.fault), []).append(u.stop - u.start)
+    assert sizes[("mask", "wind=0.1")] == [EVERY] * (PLANNED // EVERY)
+    assert sizes[("mask", "none")] == sizes[("off", "wind=0.1")] == [PLANNED]
+
+
 def test_unlisted_and_unread_runs_fly_in_full(stopped):
     _, results = stopped
     assert all(r["episodes"] == 20 and "early_stop" not in r for r in results["runs"])
@@ -163,8 +175,9 @@ def test_a_resumed_campaign_reaches_the_same_stop(stopped, tmp_path):
     full = _run(tmp_path, "out", chunk=EVERY)  # every unit of every run, cut as the looks
     assert all(r["episodes"] == PLANNED for r in full["faults"])
     outcome = run_campaign(_campaign(tmp_path, early=EARLY), out=tmp_path / "out")
-    # Only the unlisted runs (shield off), cut coarser now, fly again: a unit each.
-    assert outcome.n_units_run == 4
+    # Only the runs not monitored (the four behind off, the fault-free one behind the mask),
+    # cut coarser now, fly again: a unit each.
+    assert outcome.n_units_run == 5
     again = json.loads((tmp_path / "out" / "results.json").read_text())
     key = lambda r: json.dumps(r, sort_keys=True)  # noqa: E731
     assert sorted(map(key, again["faults"])) == sorted(map(key, one["faults"]))
