@@ -1,7 +1,8 @@
 """The fault study as the report shows it: curves per navigator and configuration.
 
 One panel set per (navigator, configuration): for each fault kind, the collision rate with
-its exact 95% Clopper-Pearson interval, the success rate over solvable episodes (with its
+its exact 95% Clopper-Pearson interval (the anytime-valid one for a run the campaign
+monitored for early stop), the success rate over solvable episodes (with its
 interval) and the cost in path length (mean steps of a successful episode), each against
 the fault level, one line per shield mode. A configuration is a random-layout grid of the
 study (``32/128``) or a suite it flew (``edge-cases``), as its runs record it.
@@ -13,6 +14,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
+from assure.rare.sequential import ConfidenceSequence
 from assure.report.tables import fmt_value, parse_fault
 from assure.safety.criteria import run_key
 from assure.safety.stats import format_probability, interval
@@ -24,6 +26,9 @@ class Rate:
 
     k: int
     n: int
+    anytime: bool = False
+    """Of a run monitored for early stop: the interval is the anytime-valid one (the 95%
+    confidence sequence, assure.rare.sequential), as a fixed-n one does not hold for it."""
 
     @property
     def value(self) -> float:
@@ -31,8 +36,11 @@ class Rate:
 
     @property
     def bounds(self) -> tuple[float, float]:
-        return interval(self.k, self.n) if self.n and 0 <= self.k <= self.n else (
-            math.nan, math.nan)
+        if not (self.n and 0 <= self.k <= self.n):
+            return math.nan, math.nan
+        if self.anytime:
+            return ConfidenceSequence(0.05).bounds(self.k, self.n)
+        return interval(self.k, self.n)
 
 
 @dataclass(frozen=True)
@@ -86,7 +94,10 @@ def point(level: float, run: dict[str, Any]) -> FaultPoint:
                and isinstance(successes, int) else Rate(0, 0))
     rate = run.get("success_rate_solvable")
     success = float(rate) if isinstance(rate, int | float) else counted.value
-    return FaultPoint(level, Rate(int(run.get("collisions") or 0), n), success,
+    anytime = run.get("early_stop") is not None
+    if anytime:
+        counted = Rate(counted.k, counted.n, anytime=True)
+    return FaultPoint(level, Rate(int(run.get("collisions") or 0), n, anytime), success,
                       counted.bounds, mean_success_steps(run))
 
 
@@ -132,8 +143,14 @@ def fault_rows(results: dict[str, Any]) -> list[list[str]]:
         p = point(0.0, run)
         lo, hi = p.collisions.bounds
         ci = "–" if math.isnan(lo) else f"{format_probability(lo)}–{format_probability(hi)}"
+        episodes = fmt_value(run.get("episodes"))
+        stop = run.get("early_stop")
+        if isinstance(stop, dict) and ci != "–":
+            ci += " (anytime-valid)"
+            if stop.get("stopped") is True:
+                episodes += f" of {fmt_value(stop.get('planned'))} (stopped early)"
         out.append([short_name(run_key(run, "navigator")), configuration_of(run),
-                    run_key(run, "shield"), run_key(run, "fault"), fmt_value(run.get("episodes")),
+                    run_key(run, "shield"), run_key(run, "fault"), episodes,
                     fmt_value(run.get("collisions")), ci,
                     fmt_value(run.get("success_rate_solvable")),
                     "–" if math.isnan(p.mean_steps) else f"{p.mean_steps:.1f}",

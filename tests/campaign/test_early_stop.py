@@ -220,3 +220,20 @@ def test_early_stop_refusals_are_one_line_and_exit_2(tmp_path):
                 {"every": 10, "runs": [{"suite": ["fault-*"], "wat": 1}]}):
         with pytest.raises(InputError, match="early_stop"):
             load_campaign(_campaign(tmp_path, early=bad))
+
+
+def test_the_report_shows_the_stop_and_the_anytime_interval(stopped):
+    from assure.report.fault_view import fault_rows
+    from assure.safety.stats import interval
+
+    root, results = stopped
+    rows = {(r[2], r[3]): r for r in fault_rows(results)}
+    met = rows[("mask", "wind=0.1")]
+    assert met[4] == f"{_fault(results, 'wind=0.1')['episodes']} of {PLANNED} (stopped early)"
+    assert met[6].endswith("(anytime-valid)")
+    assert rows[("mask", "wind=0.2")][6].endswith("(anytime-valid)")  # monitored, flown
+    assert "anytime" not in rows[("off", "wind=0.1")][6]
+    k, n = _fault(results, "wind=0.1")["collisions"], _fault(results, "wind=0.1")["episodes"]
+    assert not met[6].startswith(f"{interval(k, n)[0]:.1%}")
+    html = (root / "out" / "report.html").read_text()
+    assert "stopped early" in html and "anytime-valid" in html
