@@ -6,7 +6,7 @@
 Runs the phase as the campaign does (every evaluated layout against every evaluated
 policy's training set, and the release stream against the development stream) into an
 empty store, in a fresh process per run: with ``--against``, COMMIT's code (a git worktree
-of it) and this tree's alternate. Prints each run's wall time and CPU time (the process
+of it, with its own copy of the config and the policies) and this tree's alternate. Prints each run's wall time and CPU time (the process
 and its worker processes), the ratio of the medians, and whether both trees produced the
 same distinctness section, key for key (the target: identical).
 """
@@ -70,19 +70,19 @@ def run_phase(tree: Path, config: Path) -> dict:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--against", help="a commit to time beside this tree")
-    parser.add_argument("--config", type=Path, default=ROOT / "scenarios" / "campaign.yaml")
+    parser.add_argument("--config", type=Path, default=Path("scenarios/campaign.yaml"),
+                        help="relative to each tree")
     parser.add_argument("--repeats", type=int, default=1)
     args = parser.parse_args()
-    config = args.config.resolve()
     if args.against is None:
-        found = run_phase(ROOT, config)
+        found = run_phase(ROOT, ROOT / args.config)
         print(f"this tree: {found['wall']:.1f} s wall, {found['cpu']:.1f} s CPU")
         return
     with checkout(args.against) as old:
         runs: dict[str, list[dict]] = {"old": [], "new": []}
         for i in range(args.repeats):
             for name, tree in (("old", old), ("new", ROOT)):
-                found = run_phase(tree, config)
+                found = run_phase(tree, tree / args.config)
                 runs[name].append(found)
                 print(f"[{i + 1}] {name}: {found['wall']:.1f} s wall, "
                       f"{found['cpu']:.1f} s CPU", flush=True)
