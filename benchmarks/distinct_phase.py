@@ -5,10 +5,11 @@
 
 Runs the phase as the campaign does (every evaluated layout against every evaluated
 policy's training set, and the release stream against the development stream) into an
-empty store, in a fresh process per run: with ``--against``, COMMIT's code (a git worktree
-of it, with its own copy of the config and the policies) and this tree's alternate. Prints each run's wall time and CPU time (the process
-and its worker processes), the ratio of the medians, and whether both trees produced the
-same distinctness section, key for key (the target: identical).
+empty store, in a fresh process per run: with ``--against``, COMMIT's code (a git
+worktree of it, with its own copy of the config and the policies) and this tree's
+alternate. Prints each run's wall time and CPU time (the process and its worker
+processes), the ratio of the medians, and whether both trees produced the same
+distinctness section, key for key (the target: identical).
 """
 
 from __future__ import annotations
