@@ -32,8 +32,8 @@ EVERY_PHASE = Path(__file__).parent / "fixtures" / "small" / "campaign.yaml"
 """Paper runs, a generated suite, coverage, distinctness, faults and falsification."""
 
 
-def test_process_pool_gives_the_same_evidence_as_one_process(tmp_path):
-    one = run_campaign(EVERY_PHASE, out=tmp_path / "one", workers=1)
+def test_process_pool_gives_the_same_evidence_as_one_process(tmp_path, small_campaign):
+    one = small_campaign.outcome  # EVERY_PHASE on one worker
     two = run_campaign(EVERY_PHASE, out=tmp_path / "two", workers=2)
     assert _comparable(one) == _comparable(two)
     results = one.results

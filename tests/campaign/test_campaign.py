@@ -1,5 +1,6 @@
 import json
 import os
+import shutil
 import signal
 import sqlite3
 import subprocess
@@ -10,7 +11,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from assure.campaign.run import run_campaign
+from assure.campaign.run import CampaignOutcome, run_campaign
 from assure.errors import InputError
 from assure.world.sampling import sample_layouts
 from assure.world.suite import save_suite
@@ -36,15 +37,30 @@ def _strip(results: dict) -> dict:
     return {k: v for k, v in results.items() if k not in ("code_version",)}
 
 
-def test_quick_campaign_end_to_end(tmp_path):
-    outcome = run_campaign(_config(tmp_path), out=tmp_path / "o")
+@pytest.fixture(scope="module")
+def finished(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, CampaignOutcome]:
+    """The tiny campaign (``_config``) run once into ``<root>/o``: the tests read it, or copy
+    it to change it."""
+    root = tmp_path_factory.mktemp("tiny")
+    return root, run_campaign(_config(root), out=root / "o")
+
+
+@pytest.fixture
+def copied(finished: tuple[Path, CampaignOutcome], tmp_path: Path) -> Path:
+    """A private copy of the finished campaign's folder (config, suite, store in ``o``)."""
+    shutil.copytree(finished[0], tmp_path, dirs_exist_ok=True)
+    return tmp_path
+
+
+def test_quick_campaign_end_to_end(finished):
+    root, outcome = finished
     runs = outcome.results["runs"]
     assert {(r["navigator"], r["suite"]) for r in runs} == {
         (n, s) for n in ("heuristic", "planner") for s in ("paper-12-10", "paper-16-30", "tiny")
     }
     assert all(r["episodes"] == (30 if r["suite"] == "tiny" else 40) for r in runs)
     assert any("policies/none" in note for note in outcome.notes)
-    saved = json.loads((tmp_path / "o" / "results.json").read_text())
+    saved = json.loads((root / "o" / "results.json").read_text())
     assert saved["runs"][0]["successes"] == runs[0]["successes"]
 
 
@@ -57,18 +73,17 @@ def test_same_config_same_results_and_resume_skips_done_units(tmp_path):
     assert a.n_units_run > 0 and again.n_units_run == 0
 
 
-def test_a_store_of_another_campaign_is_refused(tmp_path):
-    run_campaign(_config(tmp_path), out=tmp_path / "o")
+def test_a_store_of_another_campaign_is_refused(copied):
     with pytest.raises(InputError, match="another campaign"):
-        run_campaign(_config(tmp_path, name="other"), out=tmp_path / "o")
+        run_campaign(_config(copied, name="other"), out=copied / "o")
     with pytest.raises(InputError, match="another campaign"):
-        run_campaign(_config(tmp_path), out=tmp_path / "o", quick=True)
+        run_campaign(_config(copied), out=copied / "o", quick=True)
 
 
-def test_an_edited_config_re_runs_only_what_it_changed(tmp_path):
-    first = run_campaign(_config(tmp_path), out=tmp_path / "o")
+def test_an_edited_config_re_runs_only_what_it_changed(finished, copied):
+    first = finished[1]
     more = {"episodes": 40, "configurations": [[12, 10], [16, 30], [10, 5]]}
-    again = run_campaign(_config(tmp_path, paper=more), out=tmp_path / "o")
+    again = run_campaign(_config(copied, paper=more), out=copied / "o")
     assert 0 < again.n_units_run < first.n_units_run  # the new configuration's units only
     assert again.n_units_run == 2 * 2  # two navigators x 40 episodes in chunks of 20
 

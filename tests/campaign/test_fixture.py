@@ -42,7 +42,6 @@ import json
 import sys
 from pathlib import Path
 
-from assure.campaign.run import run_campaign
 from assure.results import RESULTS_FORMAT
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -58,15 +57,14 @@ def _strict(text: str) -> object:
     return json.loads(text, parse_constant=refuse)
 
 
-def test_small_campaign_matches_the_stored_fixture(tmp_path):
-    run_campaign(FIXTURE / "campaign.yaml", out=tmp_path / "out")
-    written = sorted((tmp_path / "out").rglob("*.json"))
+def test_small_campaign_matches_the_stored_fixture(small_campaign):
+    written = sorted(small_campaign.out.rglob("*.json"))
     assert {p.name for p in written} >= {"results.json", "evidence.json"}
     for path in written:  # every JSON file the campaign writes is strict JSON
         _strict(path.read_text(encoding="utf-8"))
     for name in ("results.json", "evidence.json"):
         expected = json.loads((FIXTURE / "expected" / name).read_text(encoding="utf-8"))
-        got = normalised(tmp_path / "out" / name, FIXTURE)
+        got = normalised(small_campaign.out / name, FIXTURE)
         if name == "results.json":
             assert got.pop("format") == RESULTS_FORMAT
         assert got == expected, name

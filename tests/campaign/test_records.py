@@ -4,7 +4,6 @@ from pathlib import Path
 import jsonschema
 import pytest
 
-from assure.campaign.run import run_campaign
 from assure.errors import InputError
 from assure.results import RESULTS_FORMAT
 from assure.results.campaign_results import CampaignResults
@@ -14,11 +13,11 @@ SCHEMA = json.loads((Path(__file__).parents[2] / "docs" / "results.schema.json")
 FIXTURE = Path(__file__).parent / "fixtures" / "small" / "campaign.yaml"
 
 
-@pytest.fixture(scope="module")
-def results(tmp_path_factory) -> dict:
-    out = tmp_path_factory.mktemp("records") / "out"
-    run_campaign(FIXTURE, out=out)
-    return json.loads((out / "results.json").read_text())
+@pytest.fixture
+def results(small_campaign) -> dict:
+    """The small fixture campaign's results.json (run once per session; a fresh copy per
+    test, so a test may edit it)."""
+    return json.loads((small_campaign.out / "results.json").read_text())
 
 
 def test_results_json_follows_the_documented_schema(results):

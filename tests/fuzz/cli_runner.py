@@ -26,6 +26,12 @@ assure.cli.build_parser()
 for name in ("assure.scenarios", "assure.campaign.run", "assure.training.artifact",
              "assure.training.loop", "assure.shield", "assure.safety", "assure.distinct"):
     importlib.import_module(name)
+# The ONNX checks import onnx (its ml_dtypes: about a second of CPU a call), if installed.
+# Not onnxruntime: its import starts a thread, and a forked child must not inherit one.
+try:
+    importlib.import_module("onnx")
+except ImportError:
+    pass
 
 def child(req):
     os.chdir(req["cwd"])

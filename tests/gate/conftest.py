@@ -103,9 +103,10 @@ def write_project(root: Path, policy: Path, **over) -> Path:
     return root / "campaign.yaml"
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def project(tmp_path_factory: pytest.TempPathFactory, mlp_policy: Path) -> Path:
-    """A project whose campaign has run: ``<root>/out`` is good evidence for policies/tiny."""
+    """A project whose campaign has run: ``<root>/out`` is good evidence for policies/tiny.
+    Run once per session and shared: read it only (``evidence`` is a private copy)."""
     root = tmp_path_factory.mktemp("gate") / "project"
     run_campaign(write_project(root, mlp_policy), out=root / "out")
     return root
@@ -138,6 +139,19 @@ def rerun_as(project: Path, root: Path, name: str) -> Path:
     (root / "campaign.yaml").write_text(yaml.safe_dump({**cfg, "name": name}))
     run_campaign(root / "campaign.yaml", out=root / "out")
     return root / "out"
+
+
+@pytest.fixture(scope="session")
+def _again_once(project: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return rerun_as(project, tmp_path_factory.mktemp("again") / "again", "gate-e2e-again")
+
+
+@pytest.fixture
+def again(_again_once: Path, tmp_path: Path) -> Path:
+    """The project's campaign run again as gate-e2e-again (``rerun_as``; once per session),
+    in a private copy at ``tmp_path / "again"``: its evidence folder."""
+    shutil.copytree(_again_once.parent, tmp_path / "again")
+    return tmp_path / "again" / "out"
 
 
 def null_policy(source: Path, target: Path, north: bool = False) -> Path:

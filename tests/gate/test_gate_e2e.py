@@ -14,7 +14,7 @@ from assure.errors import InputError
 from assure.gate import run_gate
 from assure.gate.release import release
 
-from .conftest import rerun_as, write_project
+from .conftest import write_project
 
 
 def _gate(evidence: Path, **kw):
@@ -130,8 +130,7 @@ def test_kind_10_a_baseline_run_the_candidate_lacks_fails_as_missing(released, t
 
 
 def test_the_released_model_evaluated_again_passes_against_its_release(project, released,
-                                                                       tmp_path):
-    again = rerun_as(project, tmp_path / "again", "gate-e2e-again")
+                                                                       tmp_path, again):
     result = _gate(again, baseline_dir=released)
     assert result.passed, result.regressions
     assert result.baseline.comparisons and all(c.passes for c in result.baseline.comparisons)

@@ -25,7 +25,7 @@ from assure.gate.policy import load_policy
 from assure.gate.release import release
 from assure.world.suite import load_suite, save_suite
 
-from .conftest import REQUIREMENTS, null_policy, rerun_as, write_policy, write_project
+from .conftest import REQUIREMENTS, null_policy, write_policy, write_project
 
 
 @pytest.fixture
@@ -187,11 +187,10 @@ def test_other_run_conditions_are_refused(root, mlp_policy):
 
 
 def test_release_records_the_policy_and_a_later_looser_policy_is_refused(project, released,
-                                                                          tmp_path):
+                                                                          tmp_path, again):
     record = json.loads((released / "release.json").read_text())["policy"]
     assert record["sha256"] == load_policy(project / "policy.yaml").sha256
     assert "REQ-G2" in record["pinned"]["requirements"]
-    again = rerun_as(project, tmp_path / "again", "gate-e2e-again")
     # No --policy: the release's own policy is the bar, and the candidate meets it.
     same = run_gate(again, root=again.parent, baseline_dir=released)
     assert same.policy.sha256 == record["sha256"] and not same.shortfalls, same.shortfalls
@@ -208,8 +207,7 @@ def test_release_records_the_policy_and_a_later_looser_policy_is_refused(project
 
 
 def test_relaxed_pinned_requirements_are_looser_than_the_releases(project, released,
-                                                                  tmp_path):
-    again = rerun_as(project, tmp_path / "again", "gate-e2e-again")
+                                                                  tmp_path, again):
     relaxed = copy.deepcopy(REQUIREMENTS)
     relaxed["requirements"][1]["criteria"][0]["min_lower"] = 0.05
     (again.parent / "requirements.yaml").write_text(yaml.safe_dump(relaxed))

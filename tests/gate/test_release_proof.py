@@ -12,8 +12,6 @@ from assure.gate import run_gate
 from assure.gate.ledger import LEDGER_NAME
 from assure.gate.release import release
 
-from .conftest import rerun_as
-
 
 def _copy(released: Path, tmp_path: Path) -> Path:
     copy = tmp_path / "releases" / released.name
@@ -22,13 +20,12 @@ def _copy(released: Path, tmp_path: Path) -> Path:
 
 
 def test_a_release_holds_its_evidence_and_requires_a_baseline_after_the_first(
-        project, released, tmp_path):
+        project, released, tmp_path, again):
     record = json.loads((released / "release.json").read_text())
     assert set(record["evidence_files"]) == {"evidence.json", "results.json",
                                              "requirements.yaml"}
     assert record["baseline_release"] is None and record["recheck"]["units"] >= 1
     assert not any(p.name.startswith(".") for p in released.parent.iterdir())
-    again = rerun_as(project, tmp_path / "again", "gate-e2e-again")
     with pytest.raises(InputError, match="--baseline: .* holds 1 release"):
         release("policies/tiny", again, released.parent, root=again.parent)
     with pytest.raises(InputError, match="--first-release: .* already holds"):
@@ -41,8 +38,7 @@ def test_a_first_release_must_say_so(evidence):
         release("policies/tiny", evidence, evidence.parent / "releases", root=evidence.parent)
 
 
-def test_a_tampered_baseline_is_refused(project, released, tmp_path):
-    again = rerun_as(project, tmp_path / "again", "gate-e2e-again")
+def test_a_tampered_baseline_is_refused(project, released, tmp_path, again):
     base = _copy(released, tmp_path)
     results = base / "evidence" / "results.json"
     data = json.loads(results.read_text())
@@ -54,8 +50,7 @@ def test_a_tampered_baseline_is_refused(project, released, tmp_path):
                for f in result.forged), result.forged
 
 
-def test_a_baseline_record_naming_another_candidate_is_refused(project, released, tmp_path):
-    again = rerun_as(project, tmp_path / "again", "gate-e2e-again")
+def test_a_baseline_record_naming_another_candidate_is_refused(project, released, tmp_path, again):
     base = _copy(released, tmp_path)
     record = json.loads((base / "release.json").read_text())
     # The same policy without its runtime assurance: weaker, and never released.
@@ -114,8 +109,7 @@ def test_release_cli_requires_a_baseline_choice(evidence, run_cli):
     assert ok.code == 0, ok.err
 
 
-def test_a_second_release_names_its_baseline(project, released, tmp_path):
-    again = rerun_as(project, tmp_path / "again", "gate-e2e-again")
+def test_a_second_release_names_its_baseline(project, released, tmp_path, again):
     out = tmp_path / "releases"
     shutil.copytree(released, out / "tiny-v1")  # the same policy, so another name
     target = release("policies/tiny", again, out, root=again.parent,
