@@ -1,6 +1,6 @@
 """Wall time of the test suite, run as each tree's README says, this tree beside another commit.
 
-    python benchmarks/suite_time.py --against COMMIT [--repeats 1]
+    python benchmarks/suite_time.py --against COMMIT [--repeats 1] [--new-first]
 
 Checks out COMMIT (a git worktree), then runs the test command of each tree's Quick start
 (the README line that starts with ``pytest``, as CI runs it) in that tree, with that tree's
@@ -45,7 +45,7 @@ def _env(tree: Path) -> dict[str, str]:
 
 def collected(tree: Path) -> set[str]:
     """The ids of the tests ``tree``'s default selection runs (slow ones deselected)."""
-    out = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q", *QUIET],
+    out = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", *QUIET],
                          cwd=tree, env=_env(tree), capture_output=True, text=True, check=False)
     ids = {line for line in out.stdout.splitlines() if "::" in line}
     if out.returncode != 0 or not ids:
@@ -77,6 +77,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--against", metavar="COMMIT", required=True)
     parser.add_argument("--repeats", type=int, default=1)
+    parser.add_argument("--new-first", action="store_true",
+                        help="start with this tree (then alternate)")
     args = parser.parse_args()
     with checkout(args.against) as old_tree:
         trees = {"old": old_tree, "new": ROOT}
@@ -93,7 +95,7 @@ def main() -> None:
                 print(f"  only {name}: {test_id}")
         runs: dict[str, list[dict]] = {"old": [], "new": []}
         for i in range(args.repeats):
-            order = ("old", "new") if i % 2 == 0 else ("new", "old")
+            order = ("old", "new") if (i + args.new_first) % 2 == 0 else ("new", "old")
             for name in order:
                 run = timed(trees[name], commands[name])
                 runs[name].append(run)
