@@ -10,7 +10,8 @@ With ``--against COMMIT``, runs the same config (this tree's file) with COMMIT's
 git worktree of it) and with this tree's, alternating, ``--repeats`` times each, and prints
 both times, the ratio (the issue's target: at least 2.0 from an empty folder) and whether
 every run both produce has the same outcomes and lengths, episode by episode, in
-results.json (the target: all of them).
+results.json (the target: all of them). With ``--own-config`` each tree runs its own copy
+of ``--config`` (with its own policies): for a commit whose code cannot read today's file.
 """
 
 from __future__ import annotations
@@ -59,7 +60,9 @@ def compare(old: Path, new: Path) -> str:
 
 
 def against(args: argparse.Namespace) -> None:
-    config = str((ROOT / args.config).resolve())
+    def config(code: Path) -> str:
+        return str(((code if args.own_config else ROOT) / args.config).resolve())
+
     mode = ["--quick"] if args.quick else []
     with checkout(args.against) as tree, tempfile.TemporaryDirectory() as tmp:
         trees = {"old": tree, "new": ROOT}
@@ -68,7 +71,7 @@ def against(args: argparse.Namespace) -> None:
         for i in range(args.repeats):
             for name, code in trees.items():
                 out = Path(tmp) / f"{name}-{i}"
-                flags = ["--config", config, "--out", str(out), *mode]
+                flags = ["--config", config(code), "--out", str(out), *mode]
                 first[name].append(timed(flags, code))
                 again[name].append(timed(flags, code))
                 print(f"  {name} run {i + 1}: {first[name][-1]:.1f} s from an empty folder, "
@@ -89,6 +92,8 @@ def main() -> None:
     parser.add_argument("--config", default="scenarios/campaign.yaml")
     parser.add_argument("--against", metavar="COMMIT")
     parser.add_argument("--repeats", type=int, default=1)
+    parser.add_argument("--own-config", action="store_true",
+                        help="with --against: each tree runs its own copy of --config")
     args = parser.parse_args()
     if args.against:
         against(args)
