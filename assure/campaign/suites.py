@@ -108,14 +108,10 @@ def evaluated_layouts(ctx: CampaignContext, suites: list[PreparedSuite]
             + [lay for s in suites for lay in load_suite(s.path)])
 
 
-def random_layouts(cfg: CampaignConfig, quick: bool) -> list[Layout]:
-    """The random layouts of the campaign's stream (its ``seed``): the paper's
-    configurations and the fault study's random configurations."""
-    return [lay for _, batch in random_batches(cfg, quick) for lay in batch.layouts()]
-
-
 def random_batches(cfg: CampaignConfig, quick: bool) -> list[tuple[str, LayoutBatch]]:
-    """:func:`random_layouts` as one batch per configuration, named by its suite."""
+    """The random layouts of the campaign's stream (its ``seed``): the paper's
+    configurations and the fault study's random ones, one batch per configuration, named
+    by its suite."""
     configs, episodes = paper_configs(cfg, quick)
     out = [(f"paper-{size}-{k}", sample_layouts((size, size), k, episodes,
                                                 paper_seed(cfg.seed, size, k)))

@@ -220,10 +220,9 @@ class _Context:
 
 def _scan_all(ctx: _Context, training: TrainingSet, limit: int | None) -> _Tally:
     spec = training.spec
-    if spec is None or ctx.opt.workers == 1:
-        return ctx.scan(training.blocks(limit, ctx.opt.block))
-    ranges = _work(spec, limit, ctx.opt.block, ctx.opt.workers)
-    if len(ranges) == 1:
+    ranges = ([] if spec is None or ctx.opt.workers == 1
+              else _work(spec, limit, ctx.opt.block, ctx.opt.workers))
+    if len(ranges) < 2:
         return ctx.scan(training.blocks(limit, ctx.opt.block))
     global _SHARED
     _SHARED = (ctx, training, limit)  # handed to the forked workers by copy-on-write
