@@ -31,4 +31,18 @@ def finite(value: Any) -> Any:
 
 def dumps(obj: Any, **kwargs: Any) -> str:
     """``json.dumps`` of ``finite(obj)``, refusing NaN and Infinity (``allow_nan=False``)."""
-    return json.dumps(finite(obj), allow_nan=False, **kwargs)
+    if not _is_finite(obj):
+        obj = finite(obj)
+    return json.dumps(obj, allow_nan=False, **kwargs)
+
+
+def _is_finite(obj: Any) -> bool:
+    """Whether ``obj`` holds no non-finite float: the C encoder (compact) refuses one and is
+    some ten times faster than walking it in Python (results.json holds millions of values)."""
+    try:
+        json.dumps(obj, allow_nan=False)
+    except ValueError:
+        return False
+    except TypeError:  # not JSON at all: left to the call that writes it, to name the value
+        return False
+    return True

@@ -75,7 +75,7 @@ def _check_navigator(name: str, root: Path) -> None:
         # ONNX files and plugins: loaded (and contract-checked) now, not in unit one.
         make_navigator(source[0] if source else name)
         return
-    from assure.training.artifact import read_manifest, verify_files
+    from assure.training.manifest import read_manifest, verify_files
 
     folder = root / name
     verify_files(folder, read_manifest(folder))  # a tampered policy: refused before any unit

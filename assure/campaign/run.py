@@ -19,6 +19,7 @@ from assure.campaign.equivalence import deployment_equivalence
 from assure.campaign.plan import declared_candidates, plan_units, with_candidates
 from assure.campaign.preflight import OUTPUTS, preflight
 from assure.campaign.rare_events import rare_events
+from assure.campaign.rewrite import save_results
 from assure.campaign.safety_case import write_safety_case
 from assure.campaign.store import ResultStore
 from assure.campaign.streams import Stream, on_stream, stream_record
@@ -132,8 +133,8 @@ def _run(
         equivalence=equivalence, stream=ctx.stream, environment=environment(),
         rare_events=rare.value,
     )
-    typed.save(ctx.out_dir / "results.json")
     results = typed.to_dict()
+    save_results(ctx, results)
     with _phase(progress, "safety case"):
         evidence = write_safety_case(ctx, results, candidates, baseline)
     return CampaignOutcome(ctx.out_dir, results, evidence, list(notes), n_run)

@@ -6,6 +6,7 @@ from pathlib import Path
 from typing import Any
 
 from assure.campaign.context import CampaignContext
+from assure.campaign.rewrite import record_written, written_before
 from assure.fileio import sha256_file
 from assure.fingerprint import code_fingerprint
 from assure.gate.junit import write_junit
@@ -28,7 +29,7 @@ def write_safety_case(ctx: CampaignContext, results: dict[str, Any],
     digest = sha256_file(ctx.out_dir / "results.json")
     evidence = judge_candidates(requirements, results, candidates, digest, code_fingerprint())
     key = _case_key(ctx, evidence, baseline)
-    if _written_before(ctx, key):
+    if written_before(ctx, key):
         return evidence  # a re-run of a finished campaign: the same judgement, on disk
     write_evidence(ctx.out_dir / "evidence.json", evidence)
     try:
@@ -42,7 +43,7 @@ def write_safety_case(ctx: CampaignContext, results: dict[str, Any],
         (ctx.out_dir / "evidence.json").unlink(missing_ok=True)
         raise
     written = [ctx.out_dir / "evidence.json", ctx.out_dir / "junit.xml", *bundle]
-    ctx.store.put_meta(key, {p.name: sha256_file(p) for p in written})
+    record_written(ctx, key, written)
     return evidence
 
 
@@ -61,13 +62,3 @@ def _case_key(ctx: CampaignContext, evidence: CampaignEvidence,
         found = [Path(baseline) / name for name in ("evidence.json", "results.json")]
         inputs += [str(baseline), *(sha256_file(f) if f.is_file() else None for f in found)]
     return ctx.meta_key("safety-case", inputs)
-
-
-def _written_before(ctx: CampaignContext, key: str) -> bool:
-    """Every file of the safety case is on disk as this key wrote it, byte for byte (one
-    edited or removed since, and the whole case is written again)."""
-    made = ctx.store.get_meta(key)
-    if not isinstance(made, dict) or not made:
-        return False
-    return all((ctx.out_dir / name).is_file() and sha256_file(ctx.out_dir / name) == sha
-               for name, sha in made.items())

@@ -31,7 +31,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from assure.training import trust
-    from assure.training.artifact import read_manifest, verify_files
+    from assure.training.manifest import read_manifest, verify_files
 
     key = trust.signing_key(args.key_file)
     if key is None:

@@ -20,7 +20,7 @@ def _load_policy_folder(path: Path) -> Navigator:
 
 def _verify_policy_folder(path: Path) -> None:
     """A policy folder's files checked as a load checks them, without building the network."""
-    from assure.training.artifact import verify_folder
+    from assure.training.manifest import verify_folder
 
     verify_folder(path)
 

@@ -12,10 +12,10 @@ from stable_baselines3.common.policies import ActorCriticPolicy
 from assure.errors import InputError
 from assure.navigators.base import Navigator
 from assure.training.actor import Actor, rows_for
+from assure.training.manifest import ALGORITHMS
 from assure.world.env import ACTION_SPACE, OBSERVATION_SPACE
 from assure.world.gridbatch import View
 
-ALGORITHMS = ("ppo", "ppo-lstm")
 ACTIVATIONS = {"tanh": th.nn.Tanh, "relu": th.nn.ReLU}
 
 

@@ -18,13 +18,14 @@ import hashlib
 import hmac
 import os
 from pathlib import Path
-from typing import Any
-
-import torch as th
+from typing import TYPE_CHECKING, Any
 
 from assure.errors import InputError, IntegrityError
 from assure.fileio import atomic_write_json
 from assure.inputs import parse_json, read_bytes
+
+if TYPE_CHECKING:  # torch is imported where weights are checked, not to check a manifest
+    import torch as th
 
 OBSERVATION_SHAPE = [6]
 """The Grid-World's observation: blocked N, E, S, W, then dx, dy."""
@@ -72,7 +73,7 @@ def check_network(algorithm: str, network: Any, path: Path) -> None:
                              f"{network.get('lstm_hidden_size')!r}: must be 1 to {MAX_WIDTH}")
 
 
-STORED_DTYPES = (th.float32, th.float64)
+STORED_DTYPES = ("float32", "float64")
 """The dtypes a weight may be stored in (load_state_dict casts others silently: int8 and
 bool weights are no trained network, float16 ones not what was verified)."""
 
@@ -82,6 +83,8 @@ def check_finite(tensors: dict[str, th.Tensor], path: Path,
     """Every weight stored as float32 or float64 and finite once cast to the dtype that runs
     (``policy``'s: float64 weights of 1e39 are finite, and inf as float32). NaN or inf
     weights give NaN moves, silently."""
+    import torch as th
+
     running = {} if policy is None else {k: v.dtype for k, v in policy.state_dict().items()}
     for name, tensor in sorted(tensors.items()):
         target = running.get(name, tensor.dtype)
@@ -90,7 +93,7 @@ def check_finite(tensors: dict[str, th.Tensor], path: Path,
                 raise IntegrityError(f"{path}: tensor {name!r} is stored as {tensor.dtype}, "
                                      f"not {target}; refusing the policy, re-export it")
             continue
-        if tensor.dtype not in STORED_DTYPES:
+        if tensor.dtype not in tuple(getattr(th, name) for name in STORED_DTYPES):
             raise IntegrityError(f"{path}: tensor {name!r} is stored as {tensor.dtype}, not "
                                  "float32 or float64; refusing the policy, re-export it")
         cast = tensor.to(target)

@@ -42,3 +42,28 @@ def test_a_finished_campaign_keeps_its_case_and_a_changed_file_is_written_again(
     (out / "summary.md").unlink()
     run_campaign(cfg, out=out)
     assert (out / "summary.md").is_file()
+
+
+def test_a_finished_campaign_keeps_its_results_json_and_an_edited_one_is_written_again(
+        tmp_path):
+    cfg, out = _config(tmp_path), tmp_path / "o"
+    run_campaign(cfg, out=out)
+    results = out / "results.json"
+    first, stamp = results.read_bytes(), results.stat().st_mtime_ns
+    run_campaign(cfg, out=out)
+    assert results.stat().st_mtime_ns == stamp  # the same results: not serialised again
+    results.write_bytes(first.replace(b'"tiny"', b'"forged"', 1))
+    run_campaign(cfg, out=out)
+    assert results.read_bytes() == first  # an edited file: the campaign's own bytes again
+    results.unlink()
+    run_campaign(cfg, out=out)
+    assert results.read_bytes() == first
+
+
+def test_results_that_change_are_written(tmp_path):
+    cfg, out = _config(tmp_path), tmp_path / "o"
+    run_campaign(cfg, out=out)
+    first = (out / "results.json").read_bytes()
+    cfg.write_text(cfg.read_text().replace("episodes: 20", "episodes: 25"))
+    run_campaign(cfg, out=out)
+    assert (out / "results.json").read_bytes() != first
