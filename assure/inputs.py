@@ -67,11 +67,19 @@ def read_text(path: str | os.PathLike[str], what: str = "file") -> str:
 _STRING = re.compile(r'"(?:[^"\\]|\\.)*"', re.DOTALL)
 
 
+_BRACKETS = bytes(b for b in range(256) if b not in b"[]{}")
+_STEP = np.zeros(256, dtype=np.int64)
+_STEP[[91, 123]], _STEP[[93, 125]] = 1, -1
+
+
 def json_depth(text: str) -> int:
     """Deepest nesting of arrays and objects in JSON ``text`` (strings ignored)."""
-    codes = np.frombuffer(_STRING.sub('""', text).encode("utf-8"), dtype=np.uint8)
-    step = np.isin(codes, (91, 123)).astype(np.int64) - np.isin(codes, (93, 125))
-    return int(np.cumsum(step).max(initial=0))
+    if "\\" in text:
+        outside = _STRING.sub('""', text)
+    else:  # no escaped quote: the strings are what lies between pairs of quotes (C speed)
+        outside = "".join(text.split('"')[::2])
+    brackets = outside.encode("utf-8").translate(None, _BRACKETS)
+    return int(np.cumsum(_STEP[np.frombuffer(brackets, dtype=np.uint8)]).max(initial=0))
 
 
 def check_json_depth(text: str, where: str) -> None:

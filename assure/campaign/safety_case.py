@@ -10,8 +10,6 @@ from assure.campaign.rewrite import record_written, written_before
 from assure.fileio import sha256_file
 from assure.fingerprint import code_fingerprint
 from assure.gate.junit import write_junit
-from assure.gate.release_diff import release_diff
-from assure.report.bundle import write_report_bundle
 from assure.results.candidate import Candidate
 from assure.safety import load_ffa, load_requirements, write_evidence
 from assure.safety.case import judge_candidates
@@ -31,6 +29,10 @@ def write_safety_case(ctx: CampaignContext, results: dict[str, Any],
     key = _case_key(ctx, evidence, baseline)
     if written_before(ctx, key):
         return evidence  # a re-run of a finished campaign: the same judgement, on disk
+    # Imported only to write: the report's plotting (matplotlib) is a second of a re-run.
+    from assure.gate.release_diff import release_diff
+    from assure.report.bundle import write_report_bundle
+
     write_evidence(ctx.out_dir / "evidence.json", evidence)
     try:
         write_junit(ctx.out_dir / "junit.xml", evidence)

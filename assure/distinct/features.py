@@ -17,7 +17,6 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
 
 from assure.world.batch import LayoutBatch
 from assure.world.geometry import UNREACHABLE, distance_fields
@@ -106,6 +105,8 @@ def _row(name: str, a: np.ndarray, b: np.ndarray) -> FeatureRow:
     with warnings.catch_warnings():
         # The exact method may fall back to the asymptotic one and say so; either is fine.
         warnings.simplefilter("ignore", RuntimeWarning)
+        from scipy import stats  # here: scipy.stats takes a second to import
+
         res = stats.ks_2samp(a, b)
     return FeatureRow(name, a.size, b.size, _mean(a), _mean(b),
                       float(res.statistic), float(res.pvalue))

@@ -32,8 +32,7 @@ import math
 from functools import lru_cache
 
 import numpy as np
-from scipy.special import bdtrc, gammaln
-from scipy.stats import norm
+from scipy.special import bdtrc, gammaln, ndtri
 
 N_NUISANCE = 96
 """Grid points of the discordance rate the exact size is maximised over."""
@@ -122,7 +121,7 @@ def _tail(n: int, margin: float, first: np.ndarray, q_lost: float) -> float:
 def critical_z(n: int, margin: float, alpha: float) -> float:
     """The smallest z (to 5e-4) whose exact size at ``-margin`` is at most ``alpha``
     (searched from 0.1 below to 0.4 above ``z_alpha``: the normal value is close)."""
-    z0 = float(norm.isf(alpha))
+    z0 = float(-ndtri(alpha))
     lo, hi = z0 - 0.1, z0 + 0.4
     if exact_size(n, margin, lo) <= alpha:
         return lo

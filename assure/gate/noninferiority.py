@@ -46,7 +46,7 @@ from dataclasses import dataclass, replace
 from enum import StrEnum
 from typing import Any
 
-from scipy.stats import norm
+from scipy.special import ndtr, ndtri
 
 from assure.errors import InputError
 from assure.gate import matched_pairs
@@ -218,7 +218,7 @@ class _Test:
         if t is not None:
             z = critical_z(t.n, float(self.pair.margin), float(alpha))
             return score_lower(t.both, t.gained, t.lost, t.neither, z)
-        return self._lower(float(norm.isf(alpha)))
+        return self._lower(float(-ndtri(alpha)))
 
     def _lower(self, z: float) -> float:
         """Unpaired: the Newcombe limit at critical value ``z``."""
@@ -259,7 +259,7 @@ class _Test:
         for _ in range(60):
             mid = (lo + hi) / 2
             lo, hi = (mid, hi) if clears(mid) else (lo, mid)
-        return float(norm.sf(lo))
+        return float(ndtr(-lo))
 
     def judge(self, level: float) -> Comparison:
         """The verdict at one-sided ``level``."""

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from scipy.stats import norm
+from scipy.special import ndtri
 
 from assure.errors import InputError
 from assure.rare.adapt import AdaptOptions, Stage, adapt
@@ -136,8 +136,8 @@ def summarise(batch: WeightedBatch, setting: Setting, proposal: Mixture,
     se = float(terms.std(ddof=1) / math.sqrt(n)) if n > 1 else math.inf
     ess = _ess(terms)
     reason = _degenerate(n, int(batch.failed.sum()), ess, opts.min_ess)
-    z2 = float(norm.ppf(0.5 + opts.confidence / 2.0))
-    z1 = float(norm.ppf(opts.confidence))
+    z2 = float(ndtri(0.5 + opts.confidence / 2.0))
+    z1 = float(ndtri(opts.confidence))
     return RareEstimate(
         event=setting.event.value, nominal=setting.nominal(), proposal=proposal.to_dict(),
         episodes=n, adapt_episodes=adapt_episodes, failures=int(batch.failed.sum()),

@@ -31,7 +31,7 @@ import fnmatch
 import math
 from typing import Any
 
-from scipy.stats import norm
+from scipy.special import ndtri
 
 from assure.errors import InputError
 from assure.results.rare_section import RareEstimateRecord, RareEventsSection
@@ -197,7 +197,7 @@ def _bound(e: RareEstimateRecord, level: float) -> tuple[float | None, str]:
     """The CLT upper bound at ``level`` from the estimate and its standard error, or why not."""
     if e.std_error is None or not math.isfinite(e.std_error) or e.std_error < 0:
         return None, "no standard error, so no bound"
-    bound = e.estimate + float(norm.ppf(level)) * e.std_error
+    bound = e.estimate + float(ndtri(level)) * e.std_error
     if math.isclose(level, e.confidence, rel_tol=0, abs_tol=1e-12) and (
             e.upper is None or not math.isclose(bound, e.upper, rel_tol=1e-6, abs_tol=1e-15)):
         return None, (f"its recorded upper bound {e.upper!r} is not the estimate plus "

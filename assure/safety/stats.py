@@ -1,13 +1,15 @@
 """Exact binomial (Clopper-Pearson) confidence bounds for rates seen in test campaigns.
 
 With k events in n independent trials, the one-sided upper bound at confidence c is the p for
-which seeing k or fewer events has probability 1 - c: ``beta.ppf(c, k + 1, n - k)``. For k = 0
+which seeing k or fewer events has probability 1 - c: the beta quantile ``beta.ppf(c, k + 1,
+n - k)``, computed as ``scipy.special.betaincinv`` (the same numbers; scipy.special imports
+in half the time of scipy.stats, which a re-run of a campaign would wait for). For k = 0
 it has the closed form ``1 - (1 - c) ** (1 / n)`` (0 in 16,000 at 95%: 1.872e-4).
 """
 
 from __future__ import annotations
 
-from scipy.stats import beta
+from scipy.special import betaincinv
 
 
 def _check(k: int, n: int, confidence: float) -> None:
@@ -23,21 +25,21 @@ def _check(k: int, n: int, confidence: float) -> None:
 def upper_bound(k: int, n: int, confidence: float = 0.95) -> float:
     """One-sided upper bound: P(rate <= bound) >= confidence."""
     _check(k, n, confidence)
-    return 1.0 if k == n else float(beta.ppf(confidence, k + 1, n - k))
+    return 1.0 if k == n else float(betaincinv(k + 1, n - k, confidence))
 
 
 def lower_bound(k: int, n: int, confidence: float = 0.95) -> float:
     """One-sided lower bound: P(rate >= bound) >= confidence."""
     _check(k, n, confidence)
-    return 0.0 if k == 0 else float(beta.ppf(1.0 - confidence, k, n - k + 1))
+    return 0.0 if k == 0 else float(betaincinv(k, n - k + 1, 1.0 - confidence))
 
 
 def interval(k: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
     """Two-sided interval: each tail holds (1 - confidence) / 2."""
     _check(k, n, confidence)
     tail = (1.0 - confidence) / 2.0
-    lo = 0.0 if k == 0 else float(beta.ppf(tail, k, n - k + 1))
-    hi = 1.0 if k == n else float(beta.ppf(1.0 - tail, k + 1, n - k))
+    lo = 0.0 if k == 0 else float(betaincinv(k, n - k + 1, tail))
+    hi = 1.0 if k == n else float(betaincinv(k + 1, n - k, 1.0 - tail))
     return lo, hi
 
 

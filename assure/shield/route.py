@@ -36,8 +36,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import dijkstra
 
 from assure.errors import InputError
 from assure.world.actions import MOVES
@@ -123,6 +121,10 @@ def route_fields(costs: np.ndarray, known: np.ndarray, goal: np.ndarray) -> np.n
         src.append(there[ok])
         dst.append(here[ok])
         weights.append(c[ok])
+    # Imported here: every command's parser reaches this module, few plan routes.
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import dijkstra
+
     graph = csr_matrix((np.concatenate(weights), (np.concatenate(src), np.concatenate(dst))),
                        shape=(m * n, m * n))
     goals = ids[np.arange(m), goal[:, 0], goal[:, 1]]

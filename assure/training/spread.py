@@ -16,12 +16,12 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
-from scipy.stats import t as student_t
+from scipy.special import stdtrit
 
 
 def t975(df: int) -> float:
     """The two-sided 95% quantile of Student's t with ``df`` degrees of freedom."""
-    return float(student_t.ppf(0.975, df))
+    return float(stdtrit(df, 0.975))
 
 
 def spread(values: Sequence[float]) -> dict[str, Any]:

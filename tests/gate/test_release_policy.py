@@ -306,7 +306,7 @@ def test_a_campaign_that_fails_after_judging_leaves_no_evidence(root, mlp_policy
     def broken(*args, **kwargs):
         raise InputError("report: cannot be written")
 
-    monkeypatch.setattr("assure.campaign.safety_case.write_report_bundle", broken)
+    monkeypatch.setattr("assure.report.bundle.write_report_bundle", broken)
     cfg = write_project(root, mlp_policy)
     with pytest.raises(InputError, match="cannot be written"):
         run_campaign(cfg, out=root / "out")

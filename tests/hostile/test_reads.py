@@ -7,6 +7,8 @@ import os
 from pathlib import Path
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from assure.errors import InputError
 from assure.inputs import json_depth, parse_yaml, read_text
@@ -64,6 +66,27 @@ def test_deep_json_is_refused_not_a_recursion_error(run_cli, tmp_path: Path) -> 
 def test_json_depth_ignores_brackets_in_strings() -> None:
     assert json_depth(json.dumps({"layouts": [LAYOUT], "id": "[[[[{{{{"})) == 4
     assert json_depth("[" * (MAX_JSON_DEPTH + 1) + "]" * (MAX_JSON_DEPTH + 1)) == 65
+
+
+def _depth(value) -> int:
+    if isinstance(value, list):
+        return 1 + max(map(_depth, value), default=0)
+    if isinstance(value, dict):
+        return 1 + max(map(_depth, value.values()), default=0)
+    return 0
+
+
+_TEXT = st.text(alphabet='[]{}"\\ax\n', max_size=6)
+_JSON = st.recursive(st.none() | st.integers() | _TEXT,
+                     lambda inner: st.lists(inner, max_size=3)
+                     | st.dictionaries(_TEXT, inner, max_size=3), max_leaves=20)
+
+
+@given(_JSON)
+def test_json_depth_is_the_parsed_depth_with_or_without_escapes(value) -> None:
+    # Two paths: text with a backslash (escaped quotes possible) and text without one.
+    assert json_depth(json.dumps(value)) == _depth(value)
+
 
 
 def test_duplicate_yaml_keys_are_refused(tmp_path: Path) -> None:
