@@ -23,7 +23,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from scipy.optimize import brentq
 from scipy.special import betaln
 
 from assure.errors import InputError
@@ -54,6 +53,8 @@ class ConfidenceSequence:
         """The interval ``{p : M_n(p) < 1/alpha}`` after k events in n trials."""
         if not 0 <= k <= n:
             raise ValueError(f"need 0 <= k <= n, got k={k}, n={n}")
+        from scipy.optimize import brentq  # here: scipy.optimize is a fifth of a cold start
+
         level = math.log(1.0 / self.alpha)
         f = lambda p: self.log_martingale(k, n, p) - level  # noqa: E731 (a root's argument)
         centre = k / n if n else 0.5

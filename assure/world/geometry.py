@@ -28,7 +28,10 @@ def distance_fields(
     O(longest distance x B x W x H) in vector operations. With ``until`` (B, 2), a grid's
     wavefront stops once it reaches that cell: every cell nearer the goal is exact, the
     rest stay UNREACHABLE (enough to descend from ``until``, at a fraction of the cost).
+    A small batch (GRAPH_CELLS) is searched as a graph instead, with the same result.
     """
+    if blocked.size <= GRAPH_CELLS:
+        return _graph_fields(blocked, goal, until)
     n = blocked.shape[0]
     dist = np.full(blocked.shape, UNREACHABLE, dtype=np.int32)
     front = np.zeros_like(blocked)
@@ -51,6 +54,39 @@ def distance_fields(
         work.advance()
         d += 1
     dist[rows] = work.dist
+    return dist
+
+
+GRAPH_CELLS = 8192
+"""Batches of at most this many cells are searched as a graph (scipy.sparse.csgraph, in C):
+a replanning drone's one grid costs a wavefront some sixty rounds of numpy calls, 2 to 5
+times the graph search; on larger batches the wavefront's vector operations win."""
+
+
+def _graph_fields(blocked: np.ndarray, goal: np.ndarray, until: np.ndarray | None) -> np.ndarray:
+    """:func:`distance_fields` by breadth-first search on the free cells' graph; cut at
+    ``until``'s distance, as the wavefront stops there, so every value is the same."""
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import dijkstra
+
+    b, w, h = blocked.shape
+    free = ~blocked.reshape(-1)
+    x, y = np.divmod(np.arange(w * h), h)
+    inside = np.stack([x > 0, y > 0, y < h - 1, x < w - 1], axis=1)
+    # Neighbours in ascending index order (W, S, N, E of cell x * h + y): sorted CSR rows.
+    nbr = np.arange(b * w * h)[:, None] + np.array([-h, -1, 1, h])
+    ok = np.tile(inside, (b, 1)) & free[:, None]
+    ok[ok] &= free[nbr[ok]]
+    indptr = np.zeros(b * w * h + 1, dtype=np.int64)
+    np.cumsum(ok.sum(axis=1), out=indptr[1:])
+    graph = csr_matrix((np.ones(int(indptr[-1])), nbr[ok], indptr), shape=(b * w * h,) * 2)
+    goals = np.arange(b) * (w * h) + goal[:, 0] * h + goal[:, 1]
+    found = dijkstra(graph, indices=goals, min_only=True, unweighted=True)
+    dist = np.where(np.isfinite(found) & free, found, UNREACHABLE).astype(np.int32)
+    dist = dist.reshape(b, w, h)
+    if until is not None:
+        at = dist[np.arange(b), until[:, 0], until[:, 1]]
+        dist[(at != UNREACHABLE)[:, None, None] & (dist > at[:, None, None])] = UNREACHABLE
     return dist
 
 

@@ -74,3 +74,28 @@ def test_solvability_does_not_leak_between_grids():
     blocked[1, 2, :] = True
     ends = np.array([[0, 0], [0, 0]]), np.array([[3, 3], [3, 3]])
     assert is_solvable(blocked, *ends).tolist() == [True, False]
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 10_000), n=st.integers(1, 6), density=st.floats(0.0, 0.6),
+       until=st.booleans())
+def test_small_batches_searched_as_a_graph_give_the_wavefront_s_fields(
+        seed, n, density, until):
+    # Every value, the `until` cut included (a blocked start or goal, a start on the goal).
+    import assure.world.geometry as geometry
+
+    rng = np.random.default_rng(seed)
+    w, h = int(rng.integers(1, 12)), int(rng.integers(1, 12))
+    blocked = rng.random((n, w, h)) < density
+    start = np.stack([rng.integers(0, w, n), rng.integers(0, h, n)], axis=1)
+    goal = np.stack([rng.integers(0, w, n), rng.integers(0, h, n)], axis=1)
+    goal[0] = start[0] if seed % 3 == 0 else goal[0]
+    cut = start if until else None
+    assert blocked.size <= geometry.GRAPH_CELLS  # the graph path is the one taken
+    small = distance_fields(blocked, goal, cut)
+    saved, geometry.GRAPH_CELLS = geometry.GRAPH_CELLS, -1  # force the wavefront
+    try:
+        waves = distance_fields(blocked, goal, cut)
+    finally:
+        geometry.GRAPH_CELLS = saved
+    assert small.dtype == waves.dtype and (small == waves).all()
