@@ -41,8 +41,6 @@ def _is_finite(obj: Any) -> bool:
     some ten times faster than walking it in Python (results.json holds millions of values)."""
     try:
         json.dumps(obj, allow_nan=False)
-    except ValueError:
-        return False
-    except TypeError:  # not JSON at all: left to the call that writes it, to name the value
+    except (ValueError, TypeError):  # TypeError: not JSON at all, which the write then names
         return False
     return True

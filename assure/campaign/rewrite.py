@@ -15,7 +15,8 @@ from typing import Any
 
 from assure import strict_json
 from assure.campaign.context import CampaignContext
-from assure.fileio import atomic_write_json, sha256_file
+from assure.fileio import sha256_file
+from assure.results.campaign_results import CampaignResults
 
 
 def written_before(ctx: CampaignContext, key: str) -> bool:
@@ -32,13 +33,14 @@ def record_written(ctx: CampaignContext, key: str, paths: list[Path]) -> None:
     ctx.store.put_meta(key, {p.name: sha256_file(p) for p in paths})
 
 
-def save_results(ctx: CampaignContext, results: dict[str, Any]) -> Path:
-    """Write results.json atomically, unless it already holds exactly ``results``."""
-    path = ctx.out_dir / "results.json"
+def save_results(ctx: CampaignContext, typed: CampaignResults) -> dict[str, Any]:
+    """Write results.json (:meth:`CampaignResults.save`), unless it already holds exactly
+    these results; their dict, as written."""
+    path, results = ctx.out_dir / "results.json", typed.to_dict()
     # The compact text fixes the indented file's bytes: same keys, values and order.
     text = strict_json.dumps(results, sort_keys=True)
     key = ctx.meta_key("results-json", hashlib.sha256(text.encode()).hexdigest())
     if not written_before(ctx, key):
-        atomic_write_json(path, results)
+        typed.save(path)
         record_written(ctx, key, [path])
-    return path
+    return results

@@ -133,8 +133,7 @@ def _run(
         equivalence=equivalence, stream=ctx.stream, environment=environment(),
         rare_events=rare.value,
     )
-    results = typed.to_dict()
-    save_results(ctx, results)
+    results = save_results(ctx, typed)
     with _phase(progress, "safety case"):
         evidence = write_safety_case(ctx, results, candidates, baseline)
     return CampaignOutcome(ctx.out_dir, results, evidence, list(notes), n_run)
