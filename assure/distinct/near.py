@@ -82,12 +82,12 @@ def band_keys(blocked: np.ndarray, table: np.ndarray) -> np.ndarray:
         piece = max(1, _GATHER // k_max)
         for lo in range(0, n, piece):
             sig[lo:lo + piece] = table[cells[lo:lo + piece]].min(axis=1)
-    keys = np.empty((n, N_BANDS), dtype=np.uint64)
-    for b in range(N_BANDS):
-        acc = np.full(n, b, dtype=np.uint64)
-        for j in range(b * N_ROWS, (b + 1) * N_ROWS):
-            acc = mix64(acc ^ sig[:, j])
-        keys[:, b] = acc
+    # Band b folds min-hashes b*N_ROWS .. b*N_ROWS + N_ROWS - 1, in order, into a key seeded
+    # with b: all bands at once, a row of the band at a time (N_ROWS calls, not 60).
+    rows = sig.reshape(n, N_BANDS, N_ROWS)
+    keys = np.tile(np.arange(N_BANDS, dtype=np.uint64), (n, 1))
+    for j in range(N_ROWS):
+        keys = mix64(keys ^ rows[:, :, j])
     return keys
 
 
