@@ -6,7 +6,10 @@ seed: 0                   # the release stream: its episodes are the evidence, f
 development_seed: 1000    # the development stream: seed ranking, tuning (--stream development)
 max_steps: 1000
 deterministic: false      # moves sampled, as ML-Agents does at inference
-chunk: 500                # episodes per work unit: the grain of resume and parallel work
+chunk: 2000               # episodes per work unit: the grain of resume and parallel work.
+                          # A paper run is one unit: an episode that times out steps its
+                          # batch 1000 times whatever the batch's size, so one batch of 2000
+                          # costs less than four of 500 (same outcomes: docs/benchmarks.md)
 workers: 2
 backend: local            # or ray (pip install 'assure[ray]')
 output: reports/latest
