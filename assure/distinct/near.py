@@ -200,9 +200,15 @@ def _size_index(parts: list) -> _SizeIndex:
 def _candidates(idx: _SizeIndex, band: int, keys: np.ndarray
                 ) -> Iterator[tuple[np.ndarray, np.ndarray]]:
     """(training rows, obstacle sets) sharing this band's key, in bounded pieces."""
-    lo = np.searchsorted(idx.keys[band], keys, "left")
-    hi = np.searchsorted(idx.keys[band], keys, "right")
-    for rows, pos in _expand(np.flatnonzero(hi > lo), lo, hi):
+    sorted_keys = idx.keys[band]
+    if not sorted_keys.size:
+        return
+    lo = np.searchsorted(sorted_keys, keys, "left")
+    # Most keys match no test key: the right ends are looked up for the matches alone.
+    hit = np.flatnonzero(sorted_keys[np.minimum(lo, sorted_keys.size - 1)] == keys)
+    hi = lo.copy()
+    hi[hit] = np.searchsorted(sorted_keys, keys[hit], "right")
+    for rows, pos in _expand(hit, lo, hi):
         yield rows, idx.order[band][pos]
 
 

@@ -6,7 +6,9 @@ import numpy as np
 import pytest
 
 from assure.distinct.hashing import mix64
-from assure.distinct.near import N_BANDS, N_ROWS, _table, band_keys
+from assure.distinct.near import N_BANDS, N_ROWS, NearIndex, _candidates, _table, band_keys
+from assure.distinct.variants import TestSet
+from assure.world.batch import LayoutBatch
 from assure.world.sampling import sample_layouts
 
 
@@ -48,3 +50,29 @@ def test_one_obstacle_moved_changes_the_keys() -> None:
     blocked[0].flat[np.flatnonzero(blocked[0])[0]] = False
     blocked[0].flat[cell] = True
     assert (band_keys(blocked, table) != before).any()
+
+
+def test_candidates_are_every_test_set_sharing_a_band_key() -> None:
+    """Test sets one cell apart share most band keys: a training grid sharing a key must be
+    paired with every one of them, not only the first in sorted order."""
+    base = sample_layouts((16, 16), 40, 1, seed=2)
+    free, cells = np.flatnonzero(~base.blocked[0]), np.flatnonzero(base.blocked[0])
+    grids = np.repeat(base.blocked, 12, axis=0)
+    for i in range(1, 12):  # each test grid moves another obstacle to another free cell
+        grids[i].flat[cells[i]] = False
+        grids[i].flat[free[i]] = True
+    starts, goals = np.repeat(base.start, 12, axis=0), np.repeat(base.goal, 12, axis=0)
+    index = NearIndex(TestSet.of(LayoutBatch(grids, starts, goals,
+                                             tuple(f"t{i}" for i in range(12)))), 0.8, 1)
+    idx = index._by_size[(16, 16)]
+    train = np.concatenate([base.blocked, grids[1:4]])
+    keys = band_keys(train, _table((16, 16)))
+    shared = 0
+    for band in range(N_BANDS):
+        got = {(int(r), int(u)) for rows, us in _candidates(idx, band, keys[:, band])
+               for r, u in zip(rows, us, strict=True)}
+        want = {(r, int(idx.order[band][p])) for r in range(len(train))
+                for p in np.flatnonzero(idx.keys[band] == keys[r, band])}
+        assert got == want
+        shared += sum(1 for r in range(len(train)) if (idx.keys[band] == keys[r, band]).sum() > 1)
+    assert shared > 0  # the case above happens: a key shared by several test sets
