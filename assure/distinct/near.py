@@ -143,14 +143,16 @@ class NearIndex:
                      band_keys(img.blocked[has], _table(img.size))))
         self._by_size = {size: _size_index(p) for size, p in parts.items()}
 
-    def query(self, blocked: np.ndarray, start: np.ndarray, goal: np.ndarray) -> NearPairs:
-        """Near-duplicate pairs between a block of training layouts and the test images."""
+    def query(self, blocked: np.ndarray, start: np.ndarray, goal: np.ndarray,
+              words: np.ndarray | None = None) -> NearPairs:
+        """Near-duplicate pairs between a block of training layouts and the test images
+        (``words``: the block's ``pack_grids``, when the caller has them)."""
         size = (int(blocked.shape[1]), int(blocked.shape[2]))
         idx = self._by_size.get(size)
         if idx is None:
             return _empty()
         keys = band_keys(blocked, _table(size))
-        words = pack_grids(blocked)
+        words = pack_grids(blocked) if words is None else words
         found = [self._similar(idx, rows, u, words)
                  for b in range(N_BANDS) for rows, u in _candidates(idx, b, keys[:, b])]
         if not found:
