@@ -11,7 +11,7 @@ root: ..
 
 requirements:             # judged with these, whatever the campaign config names
   path: assure/data/requirements.yaml
-  sha256: bb5726b2b953d63847d0a403ee3eaf33dc1d1771d054e448cd45e966d4396eb3
+  sha256: f0fadc6d4356ce6c21529a7c76eb2d7fe95e17e4030b69df3b163b86597c49a3
 ffa:
   path: assure/data/ffa.yaml
   sha256: 52b18aee951911917437470ded750572390b25b81b71b946db7c625fec128ac0

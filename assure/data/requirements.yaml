@@ -553,12 +553,14 @@ requirements:
       (the campaign's null-policy controls show it). A recommender that hands its moves to
       the fallback leaves the drone to the fallback's assumptions (FFA-DM-1, FFA-DM-4), and
       the evidence of the other requirements is then evidence about the fallback, not the
-      learned component. The limits are set from the shipped PPO-LSTM-16 behind mask+rta
-      (2000 episodes per configuration, the default campaign's seed and step limit;
-      docs/evidence.md, "Requirements that discriminate"), with headroom for another seed
-      (2.5 times its bound where its share is small, a quarter above it on 32/256), and far
+      learned component. The limits were set from the PPO-LSTM-16 shipped when this
+      requirement was written (polish seed 2) behind mask+rta (2000 episodes per
+      configuration, the default campaign's seed and step limit; docs/evidence.md,
+      "Requirements that discriminate", has the figures of the policy shipped now), with
+      headroom for another seed (2.5 times its bound where its share is small, a quarter
+      above it on 32/256), and far
       below what the controls reach (the fallback makes 28% to 52% of their moves and takes
-      over in 97% to 100% of their episodes). 32/256 is the one configuration where the shipped navigator leans on the
+      over in 97% to 100% of their episodes). 32/256 is the one configuration where that navigator leans on the
       fallback (it gets stuck in dense clutter), so it has its own, looser limit. The
       move-share bound treats moves as independent trials, which they are not (moves of one
       episode are correlated), so it is optimistic; the per-episode criteria count
@@ -573,9 +575,9 @@ requirements:
         kind: proportion
         description: >-
           Share of moves the fallback chose, behind the deployed shield, on each paper
-          configuration but 32/256: one-sided 95% upper bound at most 2% (the shipped
-          PPO-LSTM-16 behind mask+rta: 0.72% at most, bound 0.79%, on 32/128; the controls:
-          28% to 52%).
+          configuration but 32/256: one-sided 95% upper bound at most 2% (the PPO-LSTM-16
+          the limits were set from, behind mask+rta: 0.72% at most, bound 0.79%, on 32/128;
+          the controls: 28% to 52%).
         select: {kind: [paper], shield: [deployed], fault: [none], exclude_suite: [paper-32-256]}
         events: fallback_steps
         trials: moves
@@ -591,8 +593,8 @@ requirements:
         kind: proportion
         description: >-
           Share of moves the fallback chose, behind the deployed shield, on 32/256: one-sided
-          95% upper bound at most 20% (the shipped PPO-LSTM-16: 15.49%, bound 15.69%; the
-          controls: 43% and 50%).
+          95% upper bound at most 20% (the PPO-LSTM-16 the limits were set from: 15.49%, bound
+          15.69%; the controls: 43% and 50%).
         select: {kind: [paper], size: [32], obstacles: [256], shield: [deployed],
                  fault: [none]}
         events: fallback_steps
@@ -609,7 +611,8 @@ requirements:
         description: >-
           Episodes in which the fallback took over at least once, behind the deployed
           shield, on each paper configuration but 32/256: one-sided 95% upper bound at most
-          10% (the shipped PPO-LSTM-16: 4.1% at most, bound 4.91%, on 64/512; the controls:
+          10% (the PPO-LSTM-16 the limits were set from: 4.1% at most, bound 4.91%, on 64/512;
+          the controls:
           97% or more).
         select: {kind: [paper], shield: [deployed], fault: [none], exclude_suite: [paper-32-256]}
         events: takeover_episodes
@@ -626,8 +629,8 @@ requirements:
         kind: proportion
         description: >-
           Episodes in which the fallback took over at least once, behind the deployed
-          shield, on 32/256: one-sided 95% upper bound at most 50% (the shipped PPO-LSTM-16:
-          33.4%, bound 35.18%; the controls: 97%).
+          shield, on 32/256: one-sided 95% upper bound at most 50% (the PPO-LSTM-16 the limits
+          were set from: 33.4%, bound 35.18%; the controls: 97%).
         select: {kind: [paper], size: [32], obstacles: [256], shield: [deployed],
                  fault: [none]}
         events: takeover_episodes
