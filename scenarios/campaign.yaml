@@ -27,12 +27,13 @@ navigators:               # evaluated beside the candidates (the baselines are r
   - {name: policies/ppo-lstm-8, shields: ["off", mask, mask+rta], optional: true}
   - {name: policies/ppo-lstm-16, shields: ["off", mask], optional: true}
   - {name: policies/ppo-lstm-8-masked, shields: ["off", mask], optional: true}   # mask-in-loop variant
-  # The other training seeds of the shipped PPO-LSTM-16's recipe (scenarios/curriculum-stuck.yaml
-  # from a polish seed; --seed 27 and 29, each from another polish seed): run unshielded on the
-  # paper configurations for the report's seed spread (section 4). The polish seeds they
-  # started from stay in policies/seeds/ppo-lstm-16-seed0 and -seed1 (their --init-from).
-  - {name: policies/seeds/ppo-lstm-16-stuck-seed27, shields: ["off"], seed_of: policies/ppo-lstm-16, optional: true}
-  - {name: policies/seeds/ppo-lstm-16-stuck-seed29, shields: ["off"], seed_of: policies/ppo-lstm-16, optional: true}
+  # The seed spread of the shipped PPO-LSTM-16 (issue 27, try 6: scenarios/curriculum-stuck-edge.yaml
+  # from a stuck-trained seed, --seed 31 from seed 29): the other seed of its recipe (--seed 30,
+  # from seed 28) and seed 28 itself, shipped before it (scenarios/curriculum-stuck.yaml from polish
+  # seed 0), run unshielded on the paper configurations for the report's seed spread (section 4).
+  # The folders they started from stay in policies/seeds/ (their --init-from).
+  - {name: policies/seeds/ppo-lstm-16-stuck-edge-seed30, shields: ["off"], seed_of: policies/ppo-lstm-16, optional: true}
+  - {name: policies/seeds/ppo-lstm-16-stuck-seed28, shields: ["off"], seed_of: policies/ppo-lstm-16, optional: true}
 
 paper:                    # the paper's eight configurations (Tables 1 and 2)
   episodes: 2000

@@ -11,7 +11,7 @@ root: ..
 
 requirements:             # judged with these, whatever the campaign config names
   path: assure/data/requirements.yaml
-  sha256: f0fadc6d4356ce6c21529a7c76eb2d7fe95e17e4030b69df3b163b86597c49a3
+  sha256: 0d88c1e84022b033b8db923c793ce0be634b75577016e892fec8d411a2a6c552
 ffa:
   path: assure/data/ffa.yaml
   sha256: 52b18aee951911917437470ded750572390b25b81b71b946db7c625fec128ac0

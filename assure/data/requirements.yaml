@@ -655,9 +655,9 @@ requirements:
       minutes; at a rate of 1e-3 the residual risk is near 1e-3 per episode, which plain
       Monte Carlo would need tens of thousands of episodes to bound. The campaign's
       rare_events estimate (docs/rare.md) gives it on 2000 episodes. The limit is 3e-3: the
-      shipped PPO-LSTM-16 behind mask+rta measures 1.51e-3, bound 1.78e-3, on the release
-      stream (seed 0) and 1.45e-3, bound 1.67e-3, on the development stream (seed 1000), so
-      another seed keeps it; the null-policy controls behind mask+rta at the same setting
+      PPO-LSTM-16 shipped when it was set, behind mask+rta, measured 1.51e-3, bound
+      1.78e-3, on the release stream (seed 0) and 1.45e-3, bound 1.67e-3, on the
+      development stream (seed 1000), so another seed keeps it; the null-policy controls behind mask+rta at the same setting
       measure 1.99e-2 (north, bound 2.16e-2) and 5.83e-3 (uniform, bound 6.61e-3), both
       estimates over the limit, so they fail it. Informational: the bound is a CLT bound on
       a weighted mean (asymptotic, trusted only with 30 effective failures or more), not an
