@@ -1,7 +1,7 @@
 """The campaign's distinctness phase alone, this tree against another commit, side by side.
 
     python benchmarks/distinct_phase.py [--against COMMIT] [--config scenarios/campaign.yaml]
-        [--repeats 1]
+        [--repeats 1] [--this-config]
 
 Runs the phase as the campaign does (every evaluated layout against every evaluated
 policy's training set, and the release stream against the development stream) into an
@@ -9,7 +9,8 @@ empty store, in a fresh process per run: with ``--against``, COMMIT's code (a gi
 worktree of it, with its own copy of the config and the policies) and this tree's
 alternate. Prints each run's wall time and CPU time (the process and its worker
 processes), the ratio of the medians, and whether both trees produced the same
-distinctness section, key for key (the target: identical).
+distinctness section, key for key (the target: identical). ``--this-config``: both trees
+read this tree's config, so they check the same training sets and only the code differs.
 """
 
 from __future__ import annotations
@@ -74,6 +75,9 @@ def main() -> None:
     parser.add_argument("--config", type=Path, default=Path("scenarios/campaign.yaml"),
                         help="relative to each tree")
     parser.add_argument("--repeats", type=int, default=1)
+    parser.add_argument("--this-config", action="store_true",
+                        help="both trees run this tree's config and policies: the code alone "
+                             "differs (the other commit must read this config)")
     args = parser.parse_args()
     if args.against is None:
         found = run_phase(ROOT, ROOT / args.config)
@@ -83,7 +87,7 @@ def main() -> None:
         runs: dict[str, list[dict]] = {"old": [], "new": []}
         for i in range(args.repeats):
             for name, tree in (("old", old), ("new", ROOT)):
-                found = run_phase(tree, tree / args.config)
+                found = run_phase(tree, (ROOT if args.this_config else tree) / args.config)
                 runs[name].append(found)
                 print(f"[{i + 1}] {name}: {found['wall']:.1f} s wall, "
                       f"{found['cpu']:.1f} s CPU", flush=True)
