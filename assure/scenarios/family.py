@@ -98,6 +98,31 @@ class Family(ABC):
         self, size: Size, params: Mapping[str, Any] | None, seed: int, ident: str | None = None
     ) -> Layout:
         """A validated, tagged layout; the same (size, params, seed) gives the same layout."""
+        draft, p = self._draft(size, params, seed)
+        return self._layout(draft, p, seed, ident)
+
+    def generate_grid(self, size: Size, params: Mapping[str, Any] | None, seed: int
+                      ) -> tuple[np.ndarray, Cell, Cell]:
+        """``generate``'s layout as (blocked grid (W, H), start, goal), without building the
+        Layout (a training stream regenerates hundreds of thousands: the validation of its
+        obstacle list cost a third of the time). A draft the Layout would refuse is refused
+        here too."""
+        draft, _ = self._draft(size, params, seed)
+        w, h = draft.size
+        cells = [c for c in draft.obstacles
+                 if 0 <= c[0] < w and 0 <= c[1] < h and c not in (draft.start, draft.goal)]
+        if len(set(cells)) != len(cells) or draft.start == draft.goal:
+            return self._layout(draft, {}, seed, None).blocked_grid(), draft.start, draft.goal
+        grid = np.zeros((w, h), dtype=bool)
+        if cells:
+            xs, ys = zip(*cells, strict=True)
+            grid[list(xs), list(ys)] = True
+        return grid, draft.start, draft.goal
+
+    def _draft(self, size: Size, params: Mapping[str, Any] | None, seed: int
+               ) -> tuple[Draft, dict[str, Any]]:
+        """The first draft of the seed's tries that keeps the family's promise, and the
+        resolved parameters; ParamError when none does."""
         size = (int(size[0]), int(size[1]))
         p = self.resolve(params)
         if min(size) < 3:
@@ -111,7 +136,7 @@ class Family(ABC):
             if self.symmetric:
                 draft = random_symmetry(draft, rng)
             if draft_solvable(draft) == self.solvable:
-                return self._layout(draft, p, seed, ident)
+                return draft, p
         promise = "solvable" if self.solvable else "unsolvable"
         key = self.retry_key or next(iter(self.defaults), "size")
         raise ParamError(

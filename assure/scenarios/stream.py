@@ -81,9 +81,8 @@ class FamilyStream:
     def base(self, b: int) -> tuple[np.ndarray, tuple[int, int], tuple[int, int]]:
         """Family layout b as (blocked grid, start, goal)."""
         recipe = self.recipes[b % len(self.recipes)]
-        lay = get_family(recipe["family"]).generate(self.size, recipe["params"],
-                                                    layout_seed(self.seed, b))
-        return lay.blocked_grid(), lay.start, lay.goal
+        return get_family(recipe["family"]).generate_grid(self.size, recipe["params"],
+                                                           layout_seed(self.seed, b))
 
     def skip(self, n: int) -> None:
         """Move past the next ``n`` layouts (each is built from its index alone)."""
@@ -114,22 +113,20 @@ class FamilyStream:
         """Each grid with its first solvable scatter of clutter (tries checked in batches)."""
         out, todo = bare.copy(), np.arange(len(js))
         tries = [(t, level) for level in LEVELS for t in range(CLUTTER_TRIES)]
+        free: dict[int, np.ndarray] = {}  # a grid's free cells are the same at every try
         for t, (_, level) in enumerate(tries):
             k = int(round(self.clutter * level))
             if todo.size == 0 or k == 0:
                 break
-            tried = np.stack([self._scatter(bare[i], start[i], goal[i], int(js[i]), t, k)
-                              for i in todo])
+            tried = np.stack([self._scatter(bare[i], _free(free, int(i), bare, start, goal),
+                                            int(js[i]), t, k) for i in todo])
             ok = is_solvable(tried, start[todo], goal[todo])
             out[todo[ok]] = tried[ok]
             todo = todo[~ok]
         return out
 
-    def _scatter(self, grid: np.ndarray, start: np.ndarray, goal: np.ndarray, j: int,
-                 t: int, k: int) -> np.ndarray:
-        h = grid.shape[1]
-        free = np.flatnonzero(~grid.ravel())
-        free = free[(free != start[0] * h + start[1]) & (free != goal[0] * h + goal[1])]
+    def _scatter(self, grid: np.ndarray, free: np.ndarray, j: int, t: int, k: int
+                 ) -> np.ndarray:
         rng = np.random.default_rng(layout_seed(self.seed, j, t + 1))
         flat = grid.ravel().copy()
         flat[rng.choice(free, size=min(k, free.size), replace=False)] = True
@@ -139,3 +136,14 @@ class FamilyStream:
         """What training_set.json records to regenerate the stream (n_layouts aside)."""
         return {"generator": GENERATOR, "recipes": [dict(r) for r in self.recipes],
                 "clutter": self.clutter}
+
+
+def _free(cache: dict[int, np.ndarray], i: int, bare: np.ndarray, start: np.ndarray,
+          goal: np.ndarray) -> np.ndarray:
+    """Flat indices of grid ``i``'s free cells but its start and goal (kept in ``cache``)."""
+    if i not in cache:
+        h = bare.shape[2]
+        free = np.flatnonzero(~bare[i].ravel())
+        cache[i] = free[(free != start[i, 0] * h + start[i, 1])
+                        & (free != goal[i, 0] * h + goal[i, 1])]
+    return cache[i]

@@ -57,6 +57,18 @@ def test_family_layouts_are_valid_tagged_and_keep_the_solvability_promise(name, 
 
 
 @pytest.mark.parametrize("name", list(FAMILIES))
+@pytest.mark.parametrize("size", SIZES)
+def test_generate_grid_is_the_generated_layout_as_a_grid(name, size):
+    """A training stream builds grids without Layouts: the same cells, start and goal."""
+    fam = FAMILIES[name]
+    for seed in range(6):
+        lay = fam.generate(size, None, seed)
+        grid, start, goal = fam.generate_grid(size, None, seed)
+        assert np.array_equal(grid, lay.blocked_grid())
+        assert (start, goal) == (lay.start, lay.goal)
+
+
+@pytest.mark.parametrize("name", list(FAMILIES))
 def test_same_seed_same_layout_other_seed_other_layout(name):
     fam = FAMILIES[name]
     a, b = fam.generate((16, 16), None, 7), fam.generate((16, 16), None, 7)
