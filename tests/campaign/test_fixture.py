@@ -35,7 +35,9 @@ REQ-017, and their FFA links (so the requirements and FFA hashes). The rare-even
 estimates (issue 28) added results.json's ``rare_events`` (null: the fixture lists none).
 Requirements on them (issue 28, later) added REQ-018, a ``rare`` criterion (no-evidence
 here: no estimate), and its FFA link, so the requirements and FFA files' hashes changed;
-nothing else did.
+nothing else did. REQ-017's and REQ-018's texts were reworded (their figures are those of
+the PPO-LSTM-16 their limits were set from, not of the one shipped now): the requirements
+file's hash, nothing else.
 """
 
 import json
