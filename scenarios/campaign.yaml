@@ -28,12 +28,13 @@ navigators:               # evaluated beside the candidates (the baselines are r
   - {name: policies/ppo-lstm-16, shields: ["off", mask], optional: true}
   - {name: policies/ppo-lstm-8-masked, shields: ["off", mask], optional: true}   # mask-in-loop variant
   # The seed spread of the shipped PPO-LSTM-16 (issue 27, try 6: scenarios/curriculum-stuck-edge.yaml
-  # from a stuck-trained seed, --seed 31 from seed 29): the other seed of its recipe (--seed 30,
-  # from seed 28) and seed 28 itself, shipped before it (scenarios/curriculum-stuck.yaml from polish
-  # seed 0), run unshielded on the paper configurations for the report's seed spread (section 4).
-  # The folders they started from stay in policies/seeds/ (their --init-from).
+  # from a stuck-trained seed, --seed 31 from seed 29, itself from polish seed 1), one policy per
+  # polish seed, so no two share a starting point: the other seed of its recipe (--seed 30, from
+  # seed 28, from polish seed 0) and seed 27 (scenarios/curriculum-stuck.yaml from polish seed 2),
+  # run unshielded on the paper configurations for the report's seed spread (section 4). The
+  # folders they started from stay in policies/seeds/ (their --init-from).
   - {name: policies/seeds/ppo-lstm-16-stuck-edge-seed30, shields: ["off"], seed_of: policies/ppo-lstm-16, optional: true}
-  - {name: policies/seeds/ppo-lstm-16-stuck-seed28, shields: ["off"], seed_of: policies/ppo-lstm-16, optional: true}
+  - {name: policies/seeds/ppo-lstm-16-stuck-seed27, shields: ["off"], seed_of: policies/ppo-lstm-16, optional: true}
 
 paper:                    # the paper's eight configurations (Tables 1 and 2)
   episodes: 2000
