@@ -19,7 +19,7 @@ import numpy as np
 
 from assure.distinct import features as feat
 from assure.distinct.examples import ExampleCollector
-from assure.distinct.hashing import HASH_BITS, pack_grids
+from assure.distinct.hashing import HASH_BITS
 from assure.distinct.index import HashIndex, HitTally
 from assure.distinct.near import NearIndex, recall
 from assure.distinct.report import KINDS, DistinctnessReport, DistinctThresholds, KindCount
@@ -176,12 +176,11 @@ class _Context:
         batch = block.batch
         tally.sizes.add(batch.size)
         tally.n_seen += len(batch)
-        words = pack_grids(batch.blocked)  # packed once for both indexes
-        hits = self.index.lookup(batch, words)
+        hits = self.index.lookup(batch)
         tally.hits.add(hits)
         tally.examples.from_hits(self.tests, block, hits, self.index)
         if self.near is not None:
-            pairs = self.near.query(batch.blocked, batch.start, batch.goal, words)
+            pairs = self.near.query(batch.blocked, batch.start, batch.goal)
             np.add.at(tally.near_pairs, pairs.owner, 1)
             tally.examples.from_near(self.tests, block, pairs)
         lo, hi = np.searchsorted(self.sample, [block.offset, block.offset + len(batch)])

@@ -94,11 +94,9 @@ class HashIndex:
         """Obstacle hashes of the distinct obstacle images."""
         self.n_test = m
 
-    def lookup(self, batch: LayoutBatch, words: np.ndarray | None = None) -> BlockHits:
-        """Where one block of training layouts lands among the test images (``words``: the
-        block's ``pack_grids``, when the caller has them)."""
-        words = pack_grids(batch.blocked) if words is None else words
-        ohash = obstacle_hashes(words, batch.size)
+    def lookup(self, batch: LayoutBatch) -> BlockHits:
+        """Where one block of training layouts lands among the test images."""
+        ohash = obstacle_hashes(pack_grids(batch.blocked), batch.size)
         fhash = layout_hashes(ohash, batch.size, batch.start, batch.goal)
         return BlockHits(*self.full.ranges(fhash), *self.obst.ranges(ohash))
 

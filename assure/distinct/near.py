@@ -143,16 +143,14 @@ class NearIndex:
                      band_keys(img.blocked[has], _table(img.size))))
         self._by_size = {size: _size_index(p) for size, p in parts.items()}
 
-    def query(self, blocked: np.ndarray, start: np.ndarray, goal: np.ndarray,
-              words: np.ndarray | None = None) -> NearPairs:
-        """Near-duplicate pairs between a block of training layouts and the test images
-        (``words``: the block's ``pack_grids``, when the caller has them)."""
+    def query(self, blocked: np.ndarray, start: np.ndarray, goal: np.ndarray) -> NearPairs:
+        """Near-duplicate pairs between a block of training layouts and the test images."""
         size = (int(blocked.shape[1]), int(blocked.shape[2]))
         idx = self._by_size.get(size)
         if idx is None:
             return _empty()
         keys = band_keys(blocked, _table(size))
-        words = pack_grids(blocked) if words is None else words
+        words = pack_grids(blocked)
         found = [self._similar(idx, rows, u, words)
                  for b in range(N_BANDS) for rows, u in _candidates(idx, b, keys[:, b])]
         if not found:
@@ -202,15 +200,9 @@ def _size_index(parts: list) -> _SizeIndex:
 def _candidates(idx: _SizeIndex, band: int, keys: np.ndarray
                 ) -> Iterator[tuple[np.ndarray, np.ndarray]]:
     """(training rows, obstacle sets) sharing this band's key, in bounded pieces."""
-    sorted_keys = idx.keys[band]
-    if not sorted_keys.size:
-        return
-    lo = np.searchsorted(sorted_keys, keys, "left")
-    # Most keys match no test key: the right ends are looked up for the matches alone.
-    hit = np.flatnonzero(sorted_keys[np.minimum(lo, sorted_keys.size - 1)] == keys)
-    hi = lo.copy()
-    hi[hit] = np.searchsorted(sorted_keys, keys[hit], "right")
-    for rows, pos in _expand(hit, lo, hi):
+    lo = np.searchsorted(idx.keys[band], keys, "left")
+    hi = np.searchsorted(idx.keys[band], keys, "right")
+    for rows, pos in _expand(np.flatnonzero(hi > lo), lo, hi):
         yield rows, idx.order[band][pos]
 
 

@@ -107,13 +107,11 @@ class Family(ABC):
         Layout (a training stream regenerates hundreds of thousands: the validation of its
         obstacle list cost a third of the time). A draft the Layout would refuse is refused
         here too."""
-        draft, _ = self._draft(size, params, seed)
-        w, h = draft.size
-        cells = [c for c in draft.obstacles
-                 if 0 <= c[0] < w and 0 <= c[1] < h and c not in (draft.start, draft.goal)]
+        draft, p = self._draft(size, params, seed)
+        cells = _cells(draft)
         if len(set(cells)) != len(cells) or draft.start == draft.goal:
-            return self._layout(draft, {}, seed, None).blocked_grid(), draft.start, draft.goal
-        grid = np.zeros((w, h), dtype=bool)
+            self._layout(draft, p, seed, None)  # raises the Layout's own error
+        grid = np.zeros(draft.size, dtype=bool)
         if cells:
             xs, ys = zip(*cells, strict=True)
             grid[list(xs), list(ys)] = True
@@ -152,14 +150,15 @@ class Family(ABC):
         return (self.name, *(f"{k}={param_text(v)}" for k, v in shown.items()))
 
     def _layout(self, draft: Draft, p: dict[str, Any], seed: int, ident: str | None) -> Layout:
-        w, h = draft.size
-        cells = sorted(
-            c for c in draft.obstacles
-            if 0 <= c[0] < w and 0 <= c[1] < h and c not in (draft.start, draft.goal)
-        )
-        return Layout.create(
-            [w, h], cells, draft.start, draft.goal, id=ident, tags=list(self.tags(p)), seed=seed
-        )
+        return Layout.create(list(draft.size), sorted(_cells(draft)), draft.start, draft.goal,
+                             id=ident, tags=list(self.tags(p)), seed=seed)
+
+
+def _cells(draft: Draft) -> list[Cell]:
+    """The draft's obstacles on the grid, start and goal left free."""
+    w, h = draft.size
+    return [c for c in draft.obstacles
+            if 0 <= c[0] < w and 0 <= c[1] < h and c not in (draft.start, draft.goal)]
 
 
 def param_text(value: Any) -> str:
