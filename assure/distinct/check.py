@@ -21,7 +21,7 @@ from assure.distinct import features as feat
 from assure.distinct.examples import ExampleCollector
 from assure.distinct.hashing import HASH_BITS
 from assure.distinct.index import HashIndex, HitTally
-from assure.distinct.near import NearIndex, recall
+from assure.distinct.near import NearIndex
 from assure.distinct.report import KINDS, DistinctnessReport, DistinctThresholds, KindCount
 from assure.distinct.spec import TrainingSpec
 from assure.distinct.trainset import (
@@ -47,7 +47,7 @@ class DistinctOptions:
     n_examples: int = 5
     """Verified example pairs kept per kind."""
     near: bool = True
-    """Run the near-duplicate check (the costliest: 60 min-hashes per layout)."""
+    """Run the near-duplicate check (a few exact comparisons per training layout)."""
     n_feature_samples: int = 2000
     """Layouts per side whose features are computed (evenly spaced over the set)."""
     scenario_features: bool = False
@@ -197,7 +197,7 @@ class _Context:
         return DistinctnessReport(
             source, tally.n_seen, n_total, self.tests.n_layouts, self._comparable(tally.sizes),
             kinds, tally.examples.all(), tuple(table), self.thr,
-            recall(self.thr.near_jaccard) if self.near is not None else None, HASH_BITS,
+            1.0 if self.near is not None else None, HASH_BITS,
             tally.examples.hash_mismatches)
 
     def _kind(self, name: str, pairs: np.ndarray) -> KindCount:

@@ -6,6 +6,7 @@ from dataclasses import asdict, dataclass, fields
 from typing import Any
 
 from assure.distinct.features import FeatureRow
+from assure.distinct.near import MAX_RADIUS
 from assure.errors import InputError
 
 KINDS = ("exact", "symmetric", "near", "obstacle_only")
@@ -49,9 +50,10 @@ class DistinctThresholds:
         if not 0.0 < self.near_jaccard <= 1.0:
             raise InputError(f"distinctness threshold 'near_jaccard' is {self.near_jaccard}; "
                              "give a value in (0, 1]")
-        if self.near_radius < 0:
+        if not 0 <= self.near_radius <= MAX_RADIUS:
             raise InputError(f"distinctness threshold 'near_radius' is {self.near_radius}; "
-                             "give 0 or more cells")
+                             f"give 0 to {MAX_RADIUS} cells (near means the same start and "
+                             "goal area)")
 
     @classmethod
     def from_dict(cls, data: Any, where: str = "thresholds") -> DistinctThresholds:
@@ -150,7 +152,8 @@ class DistinctnessReport:
     thresholds: DistinctThresholds
     """What the verdict was judged against."""
     near_recall: float | None
-    """Chance that the sketch finds a pair right at ``near_jaccard`` (None: near unchecked)."""
+    """Chance that the check finds a pair right at ``near_jaccard``: 1, every pair with its
+    ends in the radius is compared exactly (None: near unchecked)."""
     hash_bits: int
     """Width of the hashes behind the counts (examples are checked cell by cell)."""
     hash_mismatches: int = 0

@@ -23,6 +23,7 @@ from assure.errors import InputError
 from assure.scenarios.family import ParamError
 from assure.scenarios.generate import layout_seed
 from assure.scenarios.registry import get_family
+from assure.scenarios.seeds import layout_seeds, seeded
 from assure.world.batch import LayoutBatch
 from assure.world.geometry import is_solvable
 
@@ -78,11 +79,12 @@ class FamilyStream:
         for r in self.recipes:  # fail now, naming the recipe, not mid-training
             get_family(r["family"]).check(self.size, get_family(r["family"]).resolve(r["params"]))
 
-    def base(self, b: int) -> tuple[np.ndarray, tuple[int, int], tuple[int, int]]:
-        """Family layout b as (blocked grid, start, goal)."""
+    def base(self, b: int, seed: int | None = None
+             ) -> tuple[np.ndarray, tuple[int, int], tuple[int, int]]:
+        """Family layout b as (blocked grid, start, goal); ``seed``: its layout seed, if known."""
         recipe = self.recipes[b % len(self.recipes)]
-        return get_family(recipe["family"]).generate_grid(self.size, recipe["params"],
-                                                           layout_seed(self.seed, b))
+        seed = layout_seed(self.seed, b) if seed is None else seed
+        return get_family(recipe["family"]).generate_grid(self.size, recipe["params"], seed)
 
     def skip(self, n: int) -> None:
         """Move past the next ``n`` layouts (each is built from its index alone)."""
@@ -101,7 +103,10 @@ class FamilyStream:
     def build(self, first: int, n: int) -> LayoutBatch:
         """Layouts ``first .. first + n - 1`` of the stream."""
         js = np.arange(first, first + n)
-        bases = {b: self.base(int(b)) for b in np.unique(js // REUSE)}
+        numbers = np.unique(js // REUSE)
+        bases = {b: self.base(b, s) for b, s in zip(numbers.tolist(),
+                                                    layout_seeds(self.seed, numbers).tolist(),
+                                                    strict=True)}
         bare = np.stack([bases[j // REUSE][0] for j in js])
         start = np.array([bases[j // REUSE][1] for j in js], dtype=np.int64).reshape(n, 2)
         goal = np.array([bases[j // REUSE][2] for j in js], dtype=np.int64).reshape(n, 2)
@@ -118,24 +123,27 @@ class FamilyStream:
             k = int(round(self.clutter * level))
             if todo.size == 0 or k == 0:
                 break
-            tried = np.stack([self._scatter(bare[i], _free(free, int(i), bare, start, goal),
-                                            int(js[i]), t, k) for i in todo])
+            gens = seeded(layout_seeds(self.seed, js[todo], t + 1))
+            tried = np.stack([_scatter(bare[i], _free(free, int(i), bare, start, goal), gen, k)
+                              for i, gen in zip(todo, gens, strict=True)])
             ok = is_solvable(tried, start[todo], goal[todo])
             out[todo[ok]] = tried[ok]
             todo = todo[~ok]
         return out
 
-    def _scatter(self, grid: np.ndarray, free: np.ndarray, j: int, t: int, k: int
-                 ) -> np.ndarray:
-        rng = np.random.default_rng(layout_seed(self.seed, j, t + 1))
-        flat = grid.ravel().copy()
-        flat[rng.choice(free, size=min(k, free.size), replace=False)] = True
-        return flat.reshape(grid.shape)
-
     def describe(self) -> dict[str, Any]:
         """What training_set.json records to regenerate the stream (n_layouts aside)."""
         return {"generator": GENERATOR, "recipes": [dict(r) for r in self.recipes],
                 "clutter": self.clutter}
+
+
+def _scatter(grid: np.ndarray, free: np.ndarray, rng: np.random.Generator, k: int
+             ) -> np.ndarray:
+    """``grid`` with ``k`` of its ``free`` cells blocked, drawn by ``rng``
+    (``default_rng(layout_seed(seed, j, t + 1))`` for layout j's try t)."""
+    flat = grid.ravel().copy()
+    flat[rng.choice(free, size=min(k, free.size), replace=False)] = True
+    return flat.reshape(grid.shape)
 
 
 def _free(cache: dict[int, np.ndarray], i: int, bare: np.ndarray, start: np.ndarray,

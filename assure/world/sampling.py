@@ -59,18 +59,42 @@ def check_config(size: tuple[int, int], n_obstacles: int) -> None:
 
 
 def _draw_chunk(rng: np.random.Generator, size: tuple[int, int], k: int) -> tuple[np.ndarray, ...]:
+    """CHUNK layouts from one call: each row's ``W*H`` float keys rank its cells, the ``k``
+    smallest are the obstacles, the next the goal, the one after that the start."""
     w, h = size
     keys = rng.random((CHUNK, w * h))
-    # Positions k and k+1 sorted, all before them smaller: the same as a full permutation
-    # for what is used here, at a fraction of a sort's cost.
-    order = np.argpartition(keys, [k, k + 1], axis=1)
-    obstacles = order[:, :k]
-    goal_idx, start_idx = order[:, k], order[:, k + 1]
-    blocked = np.zeros((CHUNK, w * h), dtype=bool)
-    np.put_along_axis(blocked, obstacles, True, axis=1)
+    blocked, goal_idx, start_idx = _by_rank(keys, k)
     goal = np.stack(np.divmod(goal_idx, h), axis=1)
     start = np.stack(np.divmod(start_idx, h), axis=1)
     return blocked.reshape(CHUNK, w, h), start, goal
+
+
+def _by_rank(keys: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(cells below rank k, cell of rank k, cell of rank k+1) per row of ``keys``.
+
+    The values of ranks k and k+1 come from one single-position partition (a SIMD
+    selection, three times faster here than ``argpartition`` at two positions); the cells
+    are then found by comparison. That is the stream's definition, ``argpartition(keys,
+    [k, k + 1])``, wherever a row's values at and below rank k+1 are distinct; a row with a
+    tie there (about one in 10^9 for 1024 cells) is ranked by ``argpartition`` itself.
+    """
+    n = keys.shape[1]
+    if k + 2 > n:
+        raise ValueError(f"{k} obstacles and two ends do not fit {n} cells")
+    part = np.partition(keys, k + 1, axis=1)
+    second = part[:, k + 1]
+    first = part[:, : k + 1].max(axis=1)
+    blocked = keys < first[:, None]
+    at_first, at_second = keys == first[:, None], keys == second[:, None]
+    goal_idx, start_idx = at_first.argmax(axis=1), at_second.argmax(axis=1)
+    tied = ((blocked.sum(axis=1) != k) | (at_first.sum(axis=1) != 1)
+            | (at_second.sum(axis=1) != 1))
+    for row in np.flatnonzero(tied):
+        order = np.argpartition(keys[row], [k, k + 1])
+        blocked[row] = False
+        blocked[row, order[:k]] = True
+        goal_idx[row], start_idx[row] = order[k], order[k + 1]
+    return blocked, goal_idx, start_idx
 
 
 class LayoutStream:

@@ -37,7 +37,9 @@ Requirements on them (issue 28, later) added REQ-018, a ``rare`` criterion (no-e
 here: no estimate), and its FFA link, so the requirements and FFA files' hashes changed;
 nothing else did. REQ-017's and REQ-018's texts were reworded (their figures are those of
 the PPO-LSTM-16 their limits were set from, not of the one shipped now): the requirements
-file's hash, nothing else.
+file's hash, nothing else. The near-duplicate check became exact (issue 26: every pair with
+its ends in the radius is compared, no MinHash sketch), so ``near_recall`` reads 1.0; no
+count changed.
 """
 
 import json

@@ -1,78 +1,101 @@
-"""Band keys of the near-duplicate index: the definition, band by band, for any batch."""
+"""The near-duplicate index against its definition: every pair with both ends in the radius
+and a Jaccard similarity at or above the threshold (obstacles not identical), none other."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from assure.distinct.hashing import mix64
-from assure.distinct.near import N_BANDS, N_ROWS, NearIndex, _candidates, _table, band_keys
+from assure.distinct import DistinctThresholds
+from assure.distinct import near as near_mod
+from assure.distinct.near import MAX_RADIUS, NearIndex
+from assure.distinct.symmetry import SYMMETRIES, map_grids, map_points
 from assure.distinct.variants import TestSet
+from assure.errors import InputError
 from assure.world.batch import LayoutBatch
-from assure.world.sampling import sample_layouts
 
 
-def keys_by_definition(blocked: np.ndarray, table: np.ndarray) -> np.ndarray:
-    """One grid and one band at a time: band b folds min-hashes b*N_ROWS.. into a key seeded b."""
-    out = np.empty((len(blocked), N_BANDS), dtype=np.uint64)
-    for i, grid in enumerate(blocked):
-        cells = np.flatnonzero(grid)
-        sig = (table[cells].min(axis=0) if cells.size
-               else np.full(table.shape[1], np.iinfo(np.uint64).max, dtype=np.uint64))
-        for b in range(N_BANDS):
-            acc = np.array([b], dtype=np.uint64)
-            for j in range(b * N_ROWS, (b + 1) * N_ROWS):
-                acc = mix64(acc ^ sig[j])
-            out[i, b] = acc[0]
+def pairs_by_definition(train: LayoutBatch, test: LayoutBatch, jaccard: float, radius: int
+                        ) -> dict[tuple[int, int], float]:
+    """(training row, test layout) -> best Jaccard over the test layout's images, pair by pair."""
+    out: dict[tuple[int, int], float] = {}
+    for name in SYMMETRIES:
+        grids = map_grids(name, test.blocked)
+        if grids.shape[1:] != train.blocked.shape[1:]:
+            continue
+        starts = map_points(name, test.start, test.size)
+        goals = map_points(name, test.goal, test.size)
+        for r in range(len(train)):
+            a = train.blocked[r]
+            for t in range(len(test)):
+                inter, union = int((a & grids[t]).sum()), int((a | grids[t]).sum())
+                ends = max(np.abs(train.start[r] - starts[t]).max(),
+                           np.abs(train.goal[r] - goals[t]).max())
+                if grids[t].any() and ends <= radius and inter < union \
+                        and inter / union >= jaccard:
+                    out[(r, t)] = max(out.get((r, t), 0.0), inter / union)
     return out
 
 
-@pytest.mark.parametrize(("size", "k"), [((32, 32), 256), ((16, 16), 24), ((9, 7), 1)])
-def test_band_keys_follow_the_definition_for_random_layouts(size: tuple[int, int], k: int) -> None:
-    blocked = sample_layouts(size, k, 300, seed=5).blocked
-    table = _table(size)
-    assert np.array_equal(band_keys(blocked, table), keys_by_definition(blocked, table))
+def near_copies(rng: np.random.Generator, n: int, size: tuple[int, int]) -> LayoutBatch:
+    """Random test grids (their near copies: ``moved``)."""
+    blocked = rng.random((n, *size)) < 0.25
+    start = rng.integers(0, size, (n, 2))
+    goal = rng.integers(0, size, (n, 2))
+    return LayoutBatch(blocked, start, goal, tuple(f"t{i}" for i in range(n)))
 
 
-def test_band_keys_follow_the_definition_for_ragged_and_empty_grids() -> None:
-    rng = np.random.default_rng(3)
-    blocked = rng.random((200, 16, 16)) < rng.random((200, 1, 1)) * 0.4  # counts differ
-    blocked[:5] = False  # no obstacles: the all-max signature
-    table = _table((16, 16))
-    assert np.array_equal(band_keys(blocked, table), keys_by_definition(blocked, table))
+def moved(rng: np.random.Generator, test: LayoutBatch, copies: int) -> LayoutBatch:
+    """Copies of each test grid with up to two cells flipped and their ends moved by up to
+    4 cells: pairs at every distance around the radius."""
+    rows = np.repeat(np.arange(len(test)), copies)
+    blocked = test.blocked[rows].copy()
+    for grid in blocked:
+        for _ in range(rng.integers(0, 3)):
+            grid.flat[rng.integers(grid.size)] ^= True
+    size = np.array(test.size)
+
+    def shift() -> np.ndarray:  # half the coordinates kept, the rest moved by up to 4
+        return rng.integers(-4, 5, (rows.size, 2)) * (rng.random((rows.size, 2)) < 0.5)
+
+    start = np.clip(test.start[rows] + shift(), 0, size - 1)
+    goal = np.clip(test.goal[rows] + shift(), 0, size - 1)
+    return LayoutBatch(blocked, start, goal, tuple(f"c{i}" for i in range(rows.size)))
 
 
-def test_one_obstacle_moved_changes_the_keys() -> None:
-    blocked = sample_layouts((16, 16), 40, 1, seed=9).blocked.copy()
-    table = _table((16, 16))
-    before = band_keys(blocked, table)
-    cell = np.flatnonzero(~blocked[0])[0]
-    blocked[0].flat[np.flatnonzero(blocked[0])[0]] = False
-    blocked[0].flat[cell] = True
-    assert (band_keys(blocked, table) != before).any()
+@pytest.mark.parametrize("radius", [0, 1, 2, MAX_RADIUS])
+@pytest.mark.parametrize("size", [(8, 8), (9, 6)])
+def test_pairs_are_those_of_the_definition(radius: int, size: tuple[int, int]) -> None:
+    rng = np.random.default_rng(radius + 10 * size[1])
+    test = near_copies(rng, 12, size)
+    train = moved(rng, test, 25)
+    want = pairs_by_definition(train, test, 0.8, radius)
+    got = NearIndex(TestSet.of(test), 0.8, radius).query(train.blocked, train.start, train.goal)
+    found = dict(zip(zip(got.row.tolist(), got.owner.tolist(), strict=True),
+                     got.jaccard.tolist(), strict=True))
+    assert found == pytest.approx(want)
+    assert len(want) > 10  # the case above happens: pairs in the radius, and out of it
+    assert len(got.row) == len(found)  # one pair per (training row, test layout)
 
 
-def test_candidates_are_every_test_set_sharing_a_band_key() -> None:
-    """Test sets one cell apart share most band keys: a training grid sharing a key must be
-    paired with every one of them, not only the first in sorted order."""
-    base = sample_layouts((16, 16), 40, 1, seed=2)
-    free, cells = np.flatnonzero(~base.blocked[0]), np.flatnonzero(base.blocked[0])
-    grids = np.repeat(base.blocked, 12, axis=0)
-    for i in range(1, 12):  # each test grid moves another obstacle to another free cell
-        grids[i].flat[cells[i]] = False
-        grids[i].flat[free[i]] = True
-    starts, goals = np.repeat(base.start, 12, axis=0), np.repeat(base.goal, 12, axis=0)
-    index = NearIndex(TestSet.of(LayoutBatch(grids, starts, goals,
-                                             tuple(f"t{i}" for i in range(12)))), 0.8, 1)
-    idx = index._by_size[(16, 16)]
-    train = np.concatenate([base.blocked, grids[1:4]])
-    keys = band_keys(train, _table((16, 16)))
-    shared = 0
-    for band in range(N_BANDS):
-        got = {(int(r), int(u)) for rows, us in _candidates(idx, band, keys[:, band])
-               for r, u in zip(rows, us, strict=True)}
-        want = {(r, int(idx.order[band][p])) for r in range(len(train))
-                for p in np.flatnonzero(idx.keys[band] == keys[r, band])}
-        assert got == want
-        shared += sum(1 for r in range(len(train)) if (idx.keys[band] == keys[r, band]).sum() > 1)
-    assert shared > 0  # the case above happens: a key shared by several test sets
+def test_many_images_sharing_their_ends_are_compared_in_pieces(monkeypatch) -> None:
+    """Pieces of the candidate expansion (bounded for memory) give the same pairs."""
+    rng = np.random.default_rng(4)
+    base = near_copies(rng, 1, (10, 10))
+    test = moved(rng, base, 40)  # forty test layouts around one start and goal
+    train = moved(rng, base, 30)
+    index = NearIndex(TestSet.of(test), 0.8, 1)
+    whole = index.query(train.blocked, train.start, train.goal)
+    monkeypatch.setattr(near_mod, "_MAX_PAIRS", 7)
+    pieces = index.query(train.blocked, train.start, train.goal)
+    assert whole.row.size > 50
+    for a, b in zip((whole.row, whole.owner, whole.sym, whole.jaccard),
+                    (pieces.row, pieces.owner, pieces.sym, pieces.jaccard), strict=True):
+        assert np.array_equal(a, b)
+
+
+def test_a_radius_beyond_the_index_is_refused() -> None:
+    with pytest.raises(InputError, match="near_radius"):
+        DistinctThresholds(near_radius=MAX_RADIUS + 1)
+    with pytest.raises(InputError, match="near_radius"):
+        DistinctThresholds(near_radius=-1)

@@ -226,6 +226,9 @@ def test_distinct_thresholds_come_from_the_data(reqs, tmp_path: Path) -> None:
     bad = reqs.model_copy(update={"thresholds": {"distinct": {"max_exact": 0}}})
     with pytest.raises(InputError, match="thresholds.distinct.max_exact"):
         distinct_thresholds(bad)
+    wide = reqs.model_copy(update={"thresholds": {"distinct": {"near_radius": 4}}})
+    with pytest.raises(InputError, match=f"^{reqs.source}: .*'near_radius' is 4; give 0 to 3"):
+        distinct_thresholds(wide)  # beyond what the near-duplicate index is built for
 
 
 def test_a_run_without_a_count_or_with_a_fraction_for_one_is_no_evidence(reqs) -> None:
