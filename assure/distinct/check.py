@@ -242,17 +242,25 @@ _SHARED: tuple[_Context, TrainingSet, int | None] | None = None
 
 _RANGES_PER_WORKER = 6
 """Pieces of work per worker: enough that the last ones end close together."""
+FAMILY_COST = 25
+"""A scenario-family layout's cost to regenerate and check, in random layouts of its size
+(maze carving, clutter tries, a solvability check per try: 200 to 640 us against about 20
+for a random 32x32 one; docs/benchmarks.md, issue 26)."""
 
 
 def _work(spec: TrainingSpec, limit: int | None, block: int, workers: int
           ) -> list[BlockRange]:
-    """The spec's blocks in ranges, costliest first (cells per layout stand in for cost), so
-    the pool's free worker always takes the largest piece left."""
-    n_blocks = sum(-(-n // block) for n in lesson_counts(spec, limit))
-    per_range = max(1, n_blocks // (_RANGES_PER_WORKER * workers))
+    """The spec's blocks in ranges of about equal cost, costliest first, so the pool's free
+    worker always takes the largest piece left. A layout's cost is its cells, times
+    FAMILY_COST for a family layout."""
+    counts = lesson_counts(spec, limit)
+    cost = [les.size[0] * les.size[1] * (FAMILY_COST if les.recipes else 1)
+            for les in spec.lessons]
+    target = sum(c * n for c, n in zip(cost, counts, strict=True)) / (
+        _RANGES_PER_WORKER * workers)
+    per_range = [max(1, int(target // (c * block))) for c in cost]
     ranges = spec_ranges(spec, limit, block, per_range)
-    area = [les.size[0] * les.size[1] for les in spec.lessons]
-    return sorted(ranges, key=lambda r: -r.count * area[r.lesson])
+    return sorted(ranges, key=lambda r: -r.count * cost[r.lesson])
 
 
 def _scan_range(part: BlockRange) -> _Tally:

@@ -46,14 +46,16 @@ class BlockRange:
     count: int
 
 
-def spec_ranges(spec: TrainingSpec, limit: int | None, block: int, per_range: int
-                ) -> list[BlockRange]:
-    """The spec's blocks cut into ranges of ``per_range`` blocks, lesson by lesson."""
+def spec_ranges(spec: TrainingSpec, limit: int | None, block: int,
+                per_range: int | Sequence[int]) -> list[BlockRange]:
+    """The spec's blocks cut into ranges of ``per_range`` blocks (one number, or one per
+    lesson), lesson by lesson."""
     out = []
     for pos, todo in enumerate(lesson_counts(spec, limit)):
         n_blocks = -(-todo // block)
-        out += [BlockRange(pos, first, min(per_range, n_blocks - first))
-                for first in range(0, n_blocks, per_range)]
+        step = per_range if isinstance(per_range, int) else per_range[pos]
+        out += [BlockRange(pos, first, min(step, n_blocks - first))
+                for first in range(0, n_blocks, step)]
     return out
 
 
