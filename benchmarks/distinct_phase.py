@@ -9,8 +9,9 @@ empty store, in a fresh process per run: with ``--against``, COMMIT's code (a gi
 worktree of it, with its own copy of the config and the policies) and this tree's
 alternate. Prints each run's wall time and CPU time (the process and its worker
 processes), the ratio of the medians, and whether both trees produced the same
-distinctness section, key for key (the target: identical). ``--this-config``: both trees
-read this tree's config, so they check the same training sets and only the code differs.
+distinctness section, key for key (the target: identical), and if not, which fields
+differ. ``--this-config``: both trees read this tree's config, so they check the same
+training sets and only the code differs.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 
 from worktree import ROOT, checkout, describe
@@ -93,12 +95,27 @@ def main() -> None:
                       f"{found['cpu']:.1f} s CPU", flush=True)
     wall = {k: statistics.median(r["wall"] for r in v) for k, v in runs.items()}
     cpu = {k: statistics.median(r["cpu"] for r in v) for k, v in runs.items()}
-    same = runs["old"][0]["value"] == runs["new"][0]["value"]
+    differ = list(differences(runs["old"][0]["value"], runs["new"][0]["value"]))
     print(f"against {describe(args.against)}")
     print(f"wall: {wall['old']:.1f} s -> {wall['new']:.1f} s "
           f"({wall['old'] / wall['new']:.2f}x); CPU: {cpu['old']:.1f} s -> "
           f"{cpu['new']:.1f} s ({cpu['old'] / cpu['new']:.2f}x)")
-    print(f"distinctness sections identical: {same}")
+    print(f"distinctness sections identical: {not differ}")
+    kinds = sorted({path.rsplit(".", 1)[-1] for path in differ})
+    if differ:  # which fields, so a deliberate change (a new field's value) can be told apart
+        print(f"  {len(differ)} values differ, in the fields: {', '.join(kinds)}")
+
+
+def differences(a: object, b: object, path: str = "") -> Iterator[str]:
+    """Key paths where two JSON values differ."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        for key in sorted(set(a) | set(b)):
+            yield from differences(a.get(key), b.get(key), f"{path}.{key}")
+    elif isinstance(a, list) and isinstance(b, list) and len(a) == len(b):
+        for i, (x, y) in enumerate(zip(a, b, strict=True)):
+            yield from differences(x, y, f"{path}[{i}]")
+    elif a != b:
+        yield path
 
 
 if __name__ == "__main__":
