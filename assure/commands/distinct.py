@@ -34,7 +34,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     parser.add_argument("--scenario-features", action="store_true",
                         help="add the scenario-coverage features to the table (slower)")
     parser.add_argument("--no-near", action="store_true",
-                        help="skip the near-duplicate check (the slowest)")
+                        help="skip the near-duplicate check")
     parser.set_defaults(run=_run)
 
 
