@@ -70,7 +70,10 @@ class DistinctThresholds:
                 isinstance(value, int | float) and not isinstance(value, bool))
             if not ok or (key == "near_radius" and not isinstance(value, int)):
                 raise InputError(f"{where}: field '{key}' has the wrong type ({value!r})")
-        return cls(**data)
+        try:
+            return cls(**data)
+        except InputError as exc:  # a range error names the field; say where it was read
+            raise InputError(f"{where}: {exc}") from None
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

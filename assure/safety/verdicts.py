@@ -61,12 +61,7 @@ def distinct_thresholds(requirements: RequirementSet) -> Any:
     if unknown:
         raise InputError(f"{requirements.source}: field 'thresholds.distinct.{unknown[0]}' is "
                          f"not a distinctness threshold; use one of {', '.join(sorted(known))}")
-    try:
-        return DistinctThresholds.from_dict(values, f"{requirements.source}: thresholds.distinct")
-    except InputError as exc:  # a range error names the field, not yet the file
-        text = str(exc)
-        raise InputError(text if text.startswith(str(requirements.source))
-                         else f"{requirements.source}: {text}") from None
+    return DistinctThresholds.from_dict(values, f"{requirements.source}: thresholds.distinct")
 
 
 def coverage_threshold(requirements: RequirementSet) -> float | None:
