@@ -49,6 +49,9 @@ class Network:
     """Activation of the hidden layers: tanh or relu."""
     lstm_hidden_size: int = 64
     """LSTM width (PPO-LSTM only)."""
+    inputs: tuple[str, ...] = ()
+    """Inputs beyond the paper's observation (assure.training.track: ``track``); a policy
+    with any ships under a name of its own."""
 
 
 @dataclass(frozen=True)
@@ -157,6 +160,23 @@ def _section(cls: type, data: Any, where: str) -> Any:
     return cls(**values)
 
 
+def _network(data: Any, where: str) -> Network:
+    """The network section; ``inputs`` is a list of names, the rest as any section."""
+    if not isinstance(data, dict) or "inputs" not in data:
+        return _section(Network, data, where)
+    data = dict(data)
+    inputs = data.pop("inputs")
+    if not isinstance(inputs, list | tuple) or not all(isinstance(v, str) for v in inputs):
+        raise InputError(f"{where}.inputs: must be a list of names, e.g. [track]")
+    from assure.training.extra_inputs import input_width
+
+    try:
+        input_width(tuple(inputs))
+    except InputError as exc:
+        raise InputError(f"{where}: {exc}") from None
+    return replace(_section(Network, data, where), inputs=tuple(inputs))
+
+
 def _coerce(value: Any, expected: type, where: str) -> Any:
     if expected is tuple:
         if not isinstance(value, list) or not all(isinstance(v, int) and v > 0 for v in value):
@@ -263,7 +283,7 @@ def parse_curriculum(data: Any, path: str) -> Curriculum:
     lessons = tuple(_lesson(d, f"{path}: lessons[{i}]") for i, d in enumerate(data["lessons"]))
     if not lessons:
         raise InputError(f"{path}: lessons: give at least one lesson")
-    net = _section(Network, data.get("network"), f"{path}: network")
+    net = _network(data.get("network"), f"{path}: network")
     if net.activation not in ("tanh", "relu"):
         raise InputError(f"{path}: network.activation: must be tanh or relu")
     return Curriculum(

@@ -159,6 +159,8 @@ def network_dict(options: TrainOptions) -> dict[str, Any]:
     out: dict[str, Any] = {"net_arch": list(net.net_arch), "activation": net.activation}
     if options.algo == "ppo-lstm":
         out["lstm_hidden_size"] = net.lstm_hidden_size
+    if net.inputs:  # absent for the paper's observation, as in every earlier manifest
+        out["inputs"] = list(net.inputs)
     return out
 
 
@@ -335,7 +337,11 @@ def _build_env(options: TrainOptions, lesson: int, resume: Checkpoint | None) ->
     """The VecEnv on lesson ``lesson``'s streams; on resume, with every earlier draw recorded."""
     cur = options.curriculum
     first = cur.lessons[0]
-    kind = StuckEndsVecEnv if any(ls.stuck_ends for ls in cur.lessons) else GridVecEnv
+    kind: type = StuckEndsVecEnv if any(ls.stuck_ends for ls in cur.lessons) else GridVecEnv
+    if cur.network.inputs:
+        from assure.training.track import tracked
+
+        kind = tracked(kind)
     env = kind(
         cur.hyperparameters.n_envs, first.size, first.n_obstacles,
         lesson_seed(options.seed, 0), first.max_steps,

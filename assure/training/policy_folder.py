@@ -11,6 +11,7 @@ from assure.evaluation.metrics import summarize
 from assure.evaluation.runner import evaluate_config
 from assure.fileio import atomic_write_json, atomic_write_text, sha256_file
 from assure.navigators.base import Navigator
+from assure.training.extra_inputs import input_width
 from assure.training.artifact import save_weights, write_manifest
 from assure.training.loop import TrainOptions, TrainResult, network_dict
 from assure.training.policy import PolicyNavigator, build_policy
@@ -111,7 +112,7 @@ def write_artifact(
         "memory": options.memory,
         "mask_in_loop": options.mask_in_loop,
         "network": network_dict(options),
-        "observation": {"shape": [6], "meaning": "blocked N,E,S,W then dx,dy to the goal"},
+        "observation": _observation(options),
         "actions": ["N", "E", "S", "W"],
         "hyperparameters": dict(vars(hp)),
         "curriculum_file": _shown(options.curriculum.source),
@@ -132,6 +133,16 @@ def write_artifact(
         "training_set": bound,
     }
     return write_manifest(folder, manifest)
+
+
+def _observation(options: TrainOptions) -> dict[str, Any]:
+    """The manifest's account of what the policy reads."""
+    inputs = list(options.curriculum.network.inputs)
+    meaning = "blocked N,E,S,W then dx,dy to the goal"
+    if inputs:  # assure.training.track
+        meaning += ("; then the track: visits of N,E,S,W (min(v,3)/3) and steps since the "
+                    "best distance to the goal (min(s,24)/24)")
+    return {"shape": [input_width(inputs)], "meaning": meaning, **({"inputs": inputs} if inputs else {})}
 
 
 def _reward(options: TrainOptions) -> str:

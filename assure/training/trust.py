@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Any
 from assure.errors import InputError, IntegrityError
 from assure.fileio import atomic_write_json
 from assure.inputs import parse_json, read_bytes
+from assure.training.extra_inputs import INPUTS, input_width
 
 if TYPE_CHECKING:  # torch is imported where weights are checked, not to check a manifest
     import torch as th
@@ -44,13 +45,22 @@ def check_spaces(manifest: dict[str, Any], path: Path) -> None:
     """The manifest's observation and action spaces are the Grid-World's, when it states them."""
     obs = manifest.get("observation", {"shape": OBSERVATION_SHAPE})
     shape = obs.get("shape") if isinstance(obs, dict) else None
-    if shape != OBSERVATION_SHAPE:
+    network = manifest.get("network")
+    inputs = network.get("inputs", []) if isinstance(network, dict) else []
+    want = [input_width(inputs)] if _known_inputs(inputs) else OBSERVATION_SHAPE
+    if shape != want:
         raise IntegrityError(f"{path}: observation shape {shape!r} is not the Grid-World's "
-                             f"{OBSERVATION_SHAPE}; this policy was made for another world")
+                             f"{want}; this policy was made for another world")
     actions = manifest.get("actions", ACTIONS)
     if actions != ACTIONS:
         raise IntegrityError(f"{path}: actions {actions!r} are not the Grid-World's {ACTIONS}; "
                              "this policy was made for another world")
+
+
+def _known_inputs(inputs: Any) -> bool:
+    """A list of distinct names of extra inputs (assure.training.extra_inputs)."""
+    return (isinstance(inputs, list) and all(isinstance(v, str) and v in INPUTS for v in inputs)
+            and len(set(inputs)) == len(inputs))
 
 
 def _width(value: Any) -> bool:
@@ -68,6 +78,10 @@ def check_network(algorithm: str, network: Any, path: Path) -> None:
     if network.get("activation") not in ("tanh", "relu"):
         raise IntegrityError(f"{path}: network.activation {network.get('activation')!r}: "
                              "must be tanh or relu")
+    inputs = network.get("inputs", [])
+    if not _known_inputs(inputs):
+        raise IntegrityError(f"{path}: network.inputs {inputs!r}: give a list of names among "
+                             f"{', '.join(INPUTS)}, each at most once")
     if algorithm == "ppo-lstm" and not _width(network.get("lstm_hidden_size")):
         raise IntegrityError(f"{path}: network.lstm_hidden_size "
                              f"{network.get('lstm_hidden_size')!r}: must be 1 to {MAX_WIDTH}")

@@ -23,12 +23,15 @@ from assure.training.artifact import MANIFEST, load_policy
 
 
 def start_weights(folder: str | Path, algo: str, network: dict[str, Any]) -> dict[str, th.Tensor]:
-    """The verified weights of ``folder``; InputError unless its network is ``network``."""
+    """The verified weights of ``folder``; InputError unless its network is ``network``, or
+    ``network`` with extra inputs after the ones ``folder``'s reads (see :func:`widened`)."""
     policy, manifest = load_policy(folder)
     if manifest["algorithm"] != algo:
         raise InputError(f"--init-from {folder}: its algorithm is {manifest['algorithm']}, "
                          f"not {algo}; give --algo {manifest['algorithm']}")
-    if dict(manifest["network"]) != network:
+    theirs, ours = dict(manifest["network"]), dict(network)
+    old, new = list(theirs.pop("inputs", [])), list(ours.pop("inputs", []))
+    if theirs != ours or new[: len(old)] != old:
         raise InputError(f"--init-from {folder}: its network {manifest['network']} differs "
                          f"from the curriculum's {network}; use a curriculum with its network")
     return {k: v.clone() for k, v in policy.state_dict().items()}
@@ -36,7 +39,24 @@ def start_weights(folder: str | Path, algo: str, network: dict[str, Any]) -> dic
 
 def load_start(model: Any, folder: str | Path, algo: str, network: dict[str, Any]) -> None:
     """Copy ``folder``'s weights into a freshly built SB3 ``model`` (Adam starts afresh)."""
-    model.policy.load_state_dict(start_weights(folder, algo, network), strict=True)
+    own = model.policy.state_dict()
+    model.policy.load_state_dict(widened(start_weights(folder, algo, network), own), strict=True)
+
+
+def widened(weights: dict[str, th.Tensor], own: dict[str, th.Tensor]) -> dict[str, th.Tensor]:
+    """Start weights for a network that reads more inputs than theirs: the first layers'
+    columns for the new inputs are zero, so the new policy starts as the old one flies and
+    training alone decides what the inputs are worth."""
+    out = {}
+    for key, value in weights.items():
+        target = own[key]
+        if value.shape != target.shape and value.ndim == 2 and \
+                value.shape[0] == target.shape[0] and value.shape[1] < target.shape[1]:
+            wide = th.zeros_like(target)
+            wide[:, : value.shape[1]] = value
+            value = wide
+        out[key] = value
+    return out
 
 
 def start_record(folder: str | Path) -> dict[str, Any]:
