@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 import torch as th
 
-from assure.errors import IntegrityError
+from assure.errors import InputError, IntegrityError
 from assure.fileio import atomic_write_bytes, atomic_write_json, sha256_file
 from assure.navigators import onnx_format as fmt
 from assure.training.artifact import MANIFEST, load_policy
@@ -67,6 +67,11 @@ def export_onnx(policy_dir: str | Path, out: str | Path) -> Export:
     """Export the policy folder to ``out`` (checked against torch before it is written)."""
     policy_dir, out = Path(policy_dir), Path(out)
     policy, manifest = load_policy(policy_dir)
+    inputs = manifest["network"].get("inputs", [])
+    if inputs:  # the graph would need the track's bookkeeping, which lives in Python
+        raise InputError(f"{policy_dir / 'manifest.json'}: network.inputs {inputs}: ONNX "
+                         "export takes policies that read the paper's observation only; "
+                         "run this one from its folder")
     actor = _Actor(policy).eval()
     metadata = _metadata(policy_dir, manifest, actor)
     data = _with_metadata(_trace(actor), metadata)

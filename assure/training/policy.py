@@ -13,8 +13,8 @@ from stable_baselines3.common.policies import ActorCriticPolicy
 from assure.errors import InputError
 from assure.navigators.base import Navigator
 from assure.training.actor import Actor, rows_for
-from assure.training.manifest import ALGORITHMS
 from assure.training.extra_inputs import TRACK, input_width
+from assure.training.manifest import ALGORITHMS
 from assure.training.track import Track, extend
 from assure.world.env import ACTION_SPACE, OBSERVATION_SPACE
 from assure.world.gridbatch import View

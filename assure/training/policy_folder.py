@@ -11,8 +11,8 @@ from assure.evaluation.metrics import summarize
 from assure.evaluation.runner import evaluate_config
 from assure.fileio import atomic_write_json, atomic_write_text, sha256_file
 from assure.navigators.base import Navigator
-from assure.training.extra_inputs import input_width
 from assure.training.artifact import save_weights, write_manifest
+from assure.training.extra_inputs import input_width
 from assure.training.loop import TrainOptions, TrainResult, network_dict
 from assure.training.policy import PolicyNavigator, build_policy
 from assure.world.sampling import CHUNK, PAPER_CONFIGURATIONS
@@ -142,7 +142,8 @@ def _observation(options: TrainOptions) -> dict[str, Any]:
     if inputs:  # assure.training.track
         meaning += ("; then the track: visits of N,E,S,W (min(v,3)/3) and steps since the "
                     "best distance to the goal (min(s,24)/24)")
-    return {"shape": [input_width(inputs)], "meaning": meaning, **({"inputs": inputs} if inputs else {})}
+    extra = {"inputs": inputs} if inputs else {}
+    return {"shape": [input_width(inputs)], "meaning": meaning, **extra}
 
 
 def _reward(options: TrainOptions) -> str:
