@@ -8,10 +8,10 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from assure.evaluation.memo import optimal_lengths
 from assure.navigators.base import Navigator
 from assure.world.actions import DEFAULT_MAX_STEPS, OUTCOME_NAMES
 from assure.world.batch import LayoutBatch, group_by_size
-from assure.world.geometry import shortest_lengths
 from assure.world.gridbatch import GridBatch, View
 from assure.world.layout import Layout
 from assure.world.sampling import check_config, sample_layouts
@@ -94,7 +94,7 @@ def run_batch(
         "outcome": np.asarray(OUTCOME_NAMES, dtype=object)[world.outcome],
         "steps": world.steps.copy(),
         "reward": world.returns.copy(),
-        "optimal": shortest_lengths(layouts.blocked, layouts.start, layouts.goal),
+        "optimal": optimal_lengths(layouts),
     }
     columns.update(navigator.episode_stats(state))
     return columns

@@ -21,7 +21,6 @@ from typing import Any
 
 from assure.world.batch import LayoutBatch
 from assure.world.layout import Layout
-from assure.world.sampling import sample_layouts
 from assure.world.suite import load_suite
 
 
@@ -36,9 +35,12 @@ class RandomLayouts:
     n: int
 
     def batch(self, stop: int | None = None) -> LayoutBatch:
-        """The first ``stop`` layouts (all ``n`` by default) as one batch."""
-        return sample_layouts((self.size, self.size), self.k, self.n if stop is None else stop,
-                              self.seed)
+        """The first ``stop`` layouts (all ``n`` by default) as one batch (read-only arrays,
+        sampled once per process: assure.evaluation.memo)."""
+        from assure.evaluation.memo import paper_layouts
+
+        return paper_layouts((self.size, self.size), self.k,
+                             self.n if stop is None else stop, self.seed)
 
     def layouts(self) -> list[Layout]:
         return self.batch().layouts()
