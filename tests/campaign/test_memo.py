@@ -31,21 +31,20 @@ def test_optimal_lengths_are_the_searched_ones_and_searched_once(monkeypatch):
     assert len(calls) == 1
 
 
-@pytest.mark.parametrize("part", ["blocked", "start", "goal"])
-def test_a_batch_that_differs_anywhere_is_searched_anew(part):
-    batch = sample_layouts((10, 10), 30, 32, 1)
-    memo.optimal_lengths(batch)
-    arrays = {"blocked": batch.blocked.copy(), "start": batch.start.copy(),
-              "goal": batch.goal.copy()}
-    if part == "blocked":  # open a wall cell of the first layout
-        arrays["blocked"][0] = False
-    else:  # move the first layout's start (or goal) to the far corner's free cell
-        arrays[part][0] = [9, 9] if part == "start" else [0, 0]
-        arrays["blocked"][0, 9, 9] = arrays["blocked"][0, 0, 0] = False
-    other = LayoutBatch(arrays["blocked"], arrays["start"], arrays["goal"], batch.labels)
-    np.testing.assert_array_equal(
-        memo.optimal_lengths(other),
-        shortest_lengths(other.blocked, other.start, other.goal))
+def _walled(open_wall: bool = False, start=(0, 0), goal=(9, 0)) -> LayoutBatch:
+    """One 10x10 layout with a wall at x = 5 (gap at the top) unless opened: 27 moves, or 9."""
+    blocked = np.zeros((1, 10, 10), bool)
+    blocked[0, 5, :9] = not open_wall
+    return LayoutBatch(blocked, np.array([start]), np.array([goal]), ("w",))
+
+
+@pytest.mark.parametrize("other", [
+    _walled(open_wall=True), _walled(start=(0, 9)), _walled(goal=(9, 9))])
+def test_a_batch_that_differs_anywhere_is_searched_anew(other):
+    assert memo.optimal_lengths(_walled()).tolist() == [27]
+    want = shortest_lengths(other.blocked, other.start, other.goal)
+    assert want.tolist() != [27]
+    np.testing.assert_array_equal(memo.optimal_lengths(other), want)
 
 
 def test_paper_layouts_are_the_samplers_and_read_only():
