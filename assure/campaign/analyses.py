@@ -1,18 +1,18 @@
-"""The campaign's analyses besides evaluation: coverage, distinctness, falsification."""
+"""The campaign's analyses besides evaluation: coverage and distinctness (falsification:
+assure.campaign.falsification)."""
 
 from __future__ import annotations
 
 import multiprocessing
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
 from typing import Any
 
 from assure.campaign.context import CampaignContext, Found
-from assure.campaign.plan import PreparedSuite, navigator_fields
+from assure.campaign.plan import PreparedSuite
 from assure.campaign.suites import evaluated_layouts
 from assure.fileio import input_name
 from assure.navigators.manifest import is_policy_folder
-from assure.navigators.registry import BASELINES, navigator_source
+from assure.navigators.registry import BASELINES
 from assure.results.distinctness import DEVELOPMENT_KEY
 from assure.world.suite import load_suite
 
@@ -144,100 +144,3 @@ def _sha(path) -> str:
     from assure.fileio import sha256_file
 
     return sha256_file(path)
-
-
-def falsification(ctx: CampaignContext) -> Found:
-    """Minimal counterexamples per navigator; stored, so a resumed campaign reuses them."""
-    study = ctx.cfg.falsification
-    if study is None:
-        return Found(None)
-    quick = ctx.cfg.quick
-    budget = ((quick.falsify_budget_episodes, quick.falsify_budget_s) if ctx.quick
-              else (study.budget_episodes, study.budget_s))
-    notes, jobs = [], []
-    for name in study.navigators:
-        if not _exists(name, ctx):
-            notes.append(f"falsification: navigator {name} not found; skipped")
-            continue
-        jobs.append(_falsify_job(ctx, name, budget))
-    runs = _falsify_all(ctx, jobs)
-    notes += [f"falsification: the {r['budget_s']} s guard stopped the search of "
-              f"{r['navigator']} before its episode budget; the phase is incomplete"
-              for r in runs if not r.get("complete", True)]
-    found = {"runs": runs, "counterexamples": [c for r in runs for c in r["counterexamples"]],
-             "complete": all(r.get("complete", True) for r in runs)}
-    return Found(found, tuple(notes))
-
-
-@dataclass(frozen=True)
-class _FalsifyJob:
-    """One navigator's search: its store key and what a worker process needs to run it."""
-
-    key: str
-    name: str
-    path: str
-    shield: str
-    size: int
-    guard_s: float | None
-    seed: int
-    max_steps: int
-    episodes: int
-
-
-def _falsify_job(ctx: CampaignContext, name: str, budget: tuple[int, float | None]
-                 ) -> _FalsifyJob:
-    study = ctx.cfg.falsification
-    fields = navigator_fields(name, ctx.root)
-    episodes, guard_s = budget
-    inputs = [fields["navigator_sha256"] or name, str(study.shield), episodes, guard_s,
-              study.size, ctx.cfg.seed, ctx.cfg.max_steps]
-    return _FalsifyJob(ctx.meta_key("falsify", inputs), name, str(fields["navigator_path"]),
-                       str(study.shield), study.size, guard_s, ctx.cfg.seed,
-                       ctx.cfg.max_steps, episodes)
-
-
-def _falsify_all(ctx: CampaignContext, jobs: list[_FalsifyJob]) -> list[dict[str, Any]]:
-    """Every job's result, from the store or computed; with several workers the missing
-    searches run side by side, one process each (each is fixed by its seed and episode
-    budget, so the result is the same however they are scheduled)."""
-    found = {job.key: ctx.store.get_meta(job.key) for job in jobs}
-    missing = [job for job in jobs if found[job.key] is None]
-    workers = min(ctx.cfg.workers, len(missing))
-    if workers > 1:
-        spawn = multiprocessing.get_context("spawn")  # no fork of a process holding torch
-        with ProcessPoolExecutor(workers, mp_context=spawn) as pool:
-            done = list(pool.map(falsify_job, missing))
-    else:
-        done = [falsify_job(job) for job in missing]
-    for job, result in zip(missing, done, strict=True):
-        ctx.store.put_meta(job.key, result)
-        found[job.key] = result
-    return [found[job.key] for job in jobs]
-
-
-def falsify_job(job: _FalsifyJob) -> dict[str, Any]:
-    """One navigator's minimal counterexamples (top level: a worker process runs it)."""
-    from assure.evaluation.build import build_navigator
-    from assure.scenarios.falsify import FalsifyOptions, falsify
-    navigator = build_navigator(job.path, job.shield)
-    result = falsify(navigator, job.size, job.guard_s, seed=job.seed,
-                     options=FalsifyOptions(max_steps=job.max_steps),
-                     budget_episodes=job.episodes)
-    # Wall time differs run to run; the evidence keeps only what the seed fixes.
-    found = {k: v for k, v in result.to_dict().items() if k != "elapsed_s"}
-    found["counterexamples"] = [_named(lay, job.name) for lay in found["counterexamples"]]
-    if isinstance(found.get("smallest"), dict):
-        found["smallest"] = _named(found["smallest"], job.name)
-    return {**found, "navigator": job.name, "shield": job.shield}
-
-
-def _named(layout: dict[str, Any], name: str) -> dict[str, Any]:
-    """Tag a counterexample with the navigator's name in the config, not its absolute path
-    (which would tie the evidence to the machine it ran on)."""
-    tags = [f"navigator={name}" if str(t).startswith("navigator=") else t
-            for t in layout.get("tags") or []]
-    return {**layout, "tags": tags}
-
-
-def _exists(name: str, ctx: CampaignContext) -> bool:
-    return navigator_source(name, ctx.root) is not None

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from assure.campaign import analyses, provenance
+from assure.campaign import analyses, falsification, provenance
 from assure.campaign.aggregate import collect_runs
 from assure.campaign.config import CampaignConfig, load_campaign
 from assure.campaign.context import CampaignContext
@@ -109,10 +109,14 @@ def _run(
     records = collect_runs(flown.used, ctx.store, suites.tags, flown.stops)
     with _phase(progress, "coverage"):
         cover = analyses.coverage(ctx, suites.prepared)
-    with _phase(progress, "distinctness"):
-        distinct = analyses.distinctness(ctx, suites.prepared)
-    with _phase(progress, "falsification"):
-        falsify = analyses.falsification(ctx)
+    searches = falsification.start(ctx)  # in processes of their own, beside distinctness
+    try:
+        with _phase(progress, "distinctness"):
+            distinct = analyses.distinctness(ctx, suites.prepared)
+        with _phase(progress, "falsification"):
+            falsify = searches.finish()
+    finally:
+        searches.stop()
     with _phase(progress, "rare events"):
         rare = rare_events(ctx)
     notes = (*plan_notes, *cover.notes, *distinct.notes, *falsify.notes, *rare.notes)

@@ -31,3 +31,24 @@ def test_two_workers_give_the_falsification_and_distinctness_of_one(tmp_path):
     assert [r["navigator"] for r in two["falsification"]["runs"]] == ["heuristic", "random"]
     assert two["falsification"] == one["falsification"]
     assert two["distinctness"] == one["distinctness"]
+
+
+def test_a_search_that_fails_in_its_process_is_reported_by_name(tmp_path):
+    import multiprocessing
+
+    import pytest
+
+    from assure.campaign.falsification import _FalsifyJob, _receive, _search
+    from assure.errors import InputError
+
+    job = _FalsifyJob("k", "policies/none", str(tmp_path / "missing"), "off", 8, None, 0,
+                      50, 16)
+    spawn = multiprocessing.get_context("spawn")
+    mine, theirs = spawn.Pipe(duplex=False)
+    process = spawn.Process(target=_search, args=(job, theirs), daemon=True)
+    process.start()
+    theirs.close()
+    with pytest.raises(InputError, match=r"^falsification of policies/none: ") as err:
+        _receive(job, process, mine)
+    assert "\n" not in str(err.value)
+    assert not process.is_alive()
