@@ -15,6 +15,7 @@ from assure.report import coverage_view, plots, rare_view, release_diff, seed_vi
 from assure.report.claims import claim_sentence
 from assure.report.drawings import argument_svg
 from assure.report.fault_plots import faults_section
+from assure.report.parallel import Aside
 from assure.report.safety_view import anchor, ffa_view, requirement_rows, trace_matrix
 from assure.report.svg import reset_ids
 from assure.results.coverage import CoverageSection
@@ -47,6 +48,7 @@ def build_context(
     ``diff`` (the release diff against a baseline) opens the report when given.
     """
     reset_ids()
+    faults = Aside(faults_section, results, "g")  # the slowest section, drawn meanwhile
     cases = campaign.cases if isinstance(campaign, CampaignEvidence) else (
         (campaign,) if campaign else ())
     evidence = cases[0] if cases else None
@@ -77,7 +79,7 @@ def build_context(
         "shield": {"columns": tables.SHIELD_KEYS, "rows": tables.shield_rows(results),
                    "controls": tables.control_rows(results)},
         "rare_events": rare_view.rare_view(results),
-        "faults": faults_section(results),
+        "faults": faults.result(),
         "coverage": coverage_view.coverage_view(CoverageSection.of(results)),
         "counterexamples": coverage_view.counterexample_cards(falsification),
         "falsification": falsification is not None,

@@ -41,12 +41,25 @@ def styled(draw: Callable[P, R]) -> Callable[P, R]:
 
 
 _counter = itertools.count()
+_space = "f"
 
 
-def reset_ids() -> None:
-    """Number figures from 0 again: the same report renders to the same bytes."""
-    global _counter
-    _counter = itertools.count()
+def reset_ids(space: str = "f") -> None:
+    """Number figures from 0 again, their ids prefixed ``<space><n>-``: the same report
+    renders to the same bytes. A section drawn in another process takes a space of its own,
+    so its ids never meet the others' (assure.report.parallel)."""
+    global _counter, _space
+    _counter, _space = itertools.count(), space
+
+
+def id_state() -> tuple[itertools.count, str]:
+    """Where figure numbering stands (to draw a section aside and carry on after it)."""
+    return _counter, _space
+
+
+def set_id_state(state: tuple[itertools.count, str]) -> None:
+    global _counter, _space
+    _counter, _space = state
 
 
 def figure_svg(fig: Figure) -> str:
@@ -61,7 +74,7 @@ def figure_svg(fig: Figure) -> str:
     text = buf.getvalue()
     text = text[text.index("<svg"):]
     text = re.sub(r"<metadata>.*?</metadata>\s*", "", text, flags=re.S)
-    prefix = f"f{next(_counter)}-"
+    prefix = f"{_space}{next(_counter)}-"
     text = re.sub(r'id="([^"]+)"', lambda m: f'id="{prefix}{m.group(1)}"', text)
     text = re.sub(r'href="#([^"]+)"', lambda m: f'href="#{prefix}{m.group(1)}"', text)
     text = re.sub(r"url\(#([^)]+)\)", lambda m: f"url(#{prefix}{m.group(1)})", text)

@@ -59,3 +59,25 @@ def test_the_section_draws_a_figure_per_panel_set_and_a_row_per_run() -> None:
         assert label in first["svg"]
     row = section["rows"][4]
     assert row[:4] == ["p", "32/128", "mask+rta", "wind=0.05"] and "–" in row[6]
+
+
+def test_drawn_aside_or_here_the_section_is_the_same_bytes(monkeypatch) -> None:
+    """The report draws the fault section in a forked child (assure.report.parallel); where
+    it cannot fork it draws it in process: the same section, ids in their own space."""
+    import multiprocessing
+
+    from assure.report import parallel
+    from assure.report.svg import id_state, reset_ids
+
+    reset_ids()
+    aside = parallel.Aside(faults_section, _results(), "g")
+    assert aside._future is not None  # this machine forks: drawn in the child
+    forked = aside.result()
+    before = id_state()
+    monkeypatch.setattr(multiprocessing, "get_all_start_methods", lambda: ["spawn"])
+    here = parallel.Aside(faults_section, _results(), "g")
+    assert here._future is None
+    assert here.result() == forked
+    assert id_state() == before  # the caller's figure numbering goes on where it was
+    assert 'id="g0-' in forked["figures"][0]["svg"]
+    assert 'id="f' not in "".join(f["svg"] for f in forked["figures"])
