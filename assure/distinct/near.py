@@ -29,6 +29,10 @@ _MAX_PAIRS = 1 << 22
 MAX_RADIUS = 3
 """Largest end radius indexed: (2r + 1)**2 index entries per test image, and as many
 lookups per training layout (49 at 3)."""
+DENSE_KEYS = 1 << 25
+"""Grid sizes with at most this many end keys ((W*H)**2: 64x64 has 16.8 million) also
+mark the keys in use in a table of as many bytes, so a lookup that meets no test image
+(almost all of them) costs one read, not two binary searches of the sorted keys."""
 
 
 @dataclass(frozen=True)
@@ -59,6 +63,8 @@ class _SizeIndex:
     """(E,) sorted end keys: a start cell within the radius of an image's, and its goal."""
     image: np.ndarray
     """(E,) image of each key."""
+    used: np.ndarray | None
+    """Whether each possible end key is among ``keys`` (None above DENSE_KEYS)."""
 
 
 class NearIndex:
@@ -130,7 +136,12 @@ def _size_index(parts: list, size: tuple[int, int], radius: int) -> _SizeIndex:
         image.append(np.flatnonzero(ok))
     key, img = np.concatenate(keys), np.concatenate(image)
     order = np.argsort(key, kind="stable")
-    return _SizeIndex(owner, sym, words, key[order], img[order])
+    n_keys = (size[0] * size[1]) ** 2
+    used = None
+    if n_keys <= DENSE_KEYS:
+        used = np.zeros(n_keys, dtype=bool)
+        used[key] = True
+    return _SizeIndex(owner, sym, words, key[order], img[order], used)
 
 
 def _lookups(start: np.ndarray, goal: np.ndarray, size: tuple[int, int], radius: int
@@ -145,6 +156,9 @@ def _lookups(start: np.ndarray, goal: np.ndarray, size: tuple[int, int], radius:
 def _candidates(idx: _SizeIndex, rows: np.ndarray, keys: np.ndarray
                 ) -> Iterator[tuple[np.ndarray, np.ndarray]]:
     """(training rows, images) sharing an end key, in bounded pieces."""
+    if idx.used is not None:
+        met = np.flatnonzero(idx.used[keys])
+        rows, keys = rows[met], keys[met]
     lo = np.searchsorted(idx.keys, keys, "left")
     hi = np.searchsorted(idx.keys, keys, "right")
     for item, pos in _expand(np.flatnonzero(hi > lo), lo, hi):

@@ -63,14 +63,21 @@ def moved(rng: np.random.Generator, test: LayoutBatch, copies: int) -> LayoutBat
     return LayoutBatch(blocked, start, goal, tuple(f"c{i}" for i in range(rows.size)))
 
 
+@pytest.mark.parametrize("dense", [True, False])
 @pytest.mark.parametrize("radius", [0, 1, 2, MAX_RADIUS])
 @pytest.mark.parametrize("size", [(8, 8), (9, 6)])
-def test_pairs_are_those_of_the_definition(radius: int, size: tuple[int, int]) -> None:
+def test_pairs_are_those_of_the_definition(radius: int, size: tuple[int, int], dense: bool,
+                                           monkeypatch) -> None:
+    """With the table of keys in use (grids up to 64x64) and without it (larger ones)."""
+    if not dense:
+        monkeypatch.setattr(near_mod, "DENSE_KEYS", 0)
     rng = np.random.default_rng(radius + 10 * size[1])
     test = near_copies(rng, 12, size)
     train = moved(rng, test, 25)
     want = pairs_by_definition(train, test, 0.8, radius)
-    got = NearIndex(TestSet.of(test), 0.8, radius).query(train.blocked, train.start, train.goal)
+    index = NearIndex(TestSet.of(test), 0.8, radius)
+    assert all((i.used is not None) == dense for i in index._by_size.values())
+    got = index.query(train.blocked, train.start, train.goal)
     found = dict(zip(zip(got.row.tolist(), got.owner.tolist(), strict=True),
                      got.jaccard.tolist(), strict=True))
     assert found == pytest.approx(want)
