@@ -17,7 +17,7 @@ import numpy as np
 
 from assure.navigators.base import Navigator
 from assure.world.actions import MOVES
-from assure.world.geometry import UNREACHABLE, distance_fields
+from assure.world.geometry import UNREACHABLE, distance_fields, open_fields
 from assure.world.gridbatch import View
 
 _FAR = np.iinfo(np.int32).max
@@ -40,14 +40,12 @@ class PlannerNavigator(Navigator):
     stochastic = False
 
     def initial_state(self, n: int, view: View) -> PlannerState:
-        known = np.zeros((n, *view.size), dtype=bool)
-        return PlannerState(known, distance_fields(known, view.goal, view.position))
+        known = np.zeros((n, *view.size), dtype=bool)  # nothing sensed yet: an open grid
+        return PlannerState(known, open_fields(view.size, view.goal, view.position))
 
     def reset_state(self, state: PlannerState, index: np.ndarray, view: View) -> PlannerState:
         state.known[index] = False
-        state.field[index] = distance_fields(
-            state.known[index], view.goal[index], view.position[index]
-        )
+        state.field[index] = open_fields(view.size, view.goal[index], view.position[index])
         return state
 
     def distribution(self, view: View, state: PlannerState) -> tuple[np.ndarray, PlannerState]:

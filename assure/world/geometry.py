@@ -57,6 +57,20 @@ def distance_fields(
     return dist
 
 
+def open_fields(size: tuple[int, int], goal: np.ndarray, until: np.ndarray | None = None
+                ) -> np.ndarray:
+    """:func:`distance_fields` of obstacle-free grids, without a search: on an open grid
+    the shortest path is the Manhattan distance (and with ``until``, the wavefront stops
+    at that cell's distance, so the cells beyond it stay UNREACHABLE as there)."""
+    w, h = size
+    dist = (np.abs(np.arange(w)[None, :, None] - goal[:, 0, None, None])
+            + np.abs(np.arange(h)[None, None, :] - goal[:, 1, None, None])).astype(np.int32)
+    if until is not None:
+        reach = dist[np.arange(len(goal)), until[:, 0], until[:, 1]]
+        dist[dist > reach[:, None, None]] = UNREACHABLE
+    return dist
+
+
 GRAPH_CELLS = 8192
 """Batches of at most this many cells are searched as a graph (scipy.sparse.csgraph, in C):
 a replanning drone's one grid costs a wavefront some sixty rounds of numpy calls, 2 to 5

@@ -1,10 +1,17 @@
 from collections import deque
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from assure.world.geometry import UNREACHABLE, distance_fields, is_solvable, shortest_lengths
+from assure.world.geometry import (
+    UNREACHABLE,
+    distance_fields,
+    is_solvable,
+    open_fields,
+    shortest_lengths,
+)
 from assure.world.sampling import sample_layouts
 
 
@@ -99,3 +106,14 @@ def test_small_batches_searched_as_a_graph_give_the_wavefront_s_fields(
     finally:
         geometry.GRAPH_CELLS = saved
     assert small.dtype == waves.dtype and (small == waves).all()
+
+
+@pytest.mark.parametrize("n", [1, 3, 40])  # the graph search, and the wavefront
+@pytest.mark.parametrize("until", [False, True])
+def test_open_fields_are_the_searched_fields_of_open_grids(n: int, until: bool) -> None:
+    rng = np.random.default_rng(n)
+    size = (13, 9)
+    goal = np.stack([rng.integers(0, 13, n), rng.integers(0, 9, n)], axis=1)
+    stop = np.stack([rng.integers(0, 13, n), rng.integers(0, 9, n)], axis=1) if until else None
+    want = distance_fields(np.zeros((n, *size), bool), goal, stop)
+    np.testing.assert_array_equal(open_fields(size, goal, stop), want)
