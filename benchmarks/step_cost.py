@@ -5,6 +5,11 @@ full pass through the runner, the navigator (behind its guard) and the world. Pr
 microseconds per step for each navigator, shield and batch size:
 
     .venv/bin/python benchmarks/step_cost.py [--navigators heuristic,policies/ppo-lstm-8]
+    .venv/bin/python benchmarks/step_cost.py --kernels   # torch.lstm against torch.lstm_cell
+
+``--kernels`` times one LSTM step of policies/ppo-lstm-16 by the kernel the navigator runs
+(``torch.lstm``, oneDNN here) and by ``torch.lstm_cell``, per batch size, with their largest
+difference in the new memory.
 """
 
 from __future__ import annotations
@@ -30,13 +35,48 @@ def walled_in(n: int) -> LayoutBatch:
                        tuple(map(str, range(n))))
 
 
+def kernels() -> None:
+    from assure.training.artifact import load_policy
+
+    policy, _ = load_policy("policies/ppo-lstm-16")
+    weights = [w.detach() for w in policy.lstm_actor._flat_weights]
+
+    def fused(x, h, c):
+        _, h2, c2 = torch.lstm(x.unsqueeze(0), (h, c), weights, True, 1, 0.0, False, False,
+                               False)
+        return h2[0], c2[0]
+
+    def cell(x, h, c):
+        return torch.lstm_cell(x, (h[0], c[0]), *weights)
+
+    for n in (1, 4, 16, 64, 256, 2000):
+        x, h, c = torch.randn(n, 6), torch.randn(1, n, 64) * 0.5, torch.randn(1, n, 64)
+        times = []
+        with torch.no_grad():
+            for f in (fused, cell):
+                f(x, h, c)
+                reps = 2000 if n < 500 else 200
+                t = time.perf_counter()
+                for _ in range(reps):
+                    f(x, h, c)
+                times.append((time.perf_counter() - t) / reps * 1e6)
+            gap = max(float((a - b).abs().max()) for a, b in zip(fused(x, h, c), cell(x, h, c),
+                                                                 strict=True))
+        print(f"n={n:5d} torch.lstm {times[0]:7.1f} us  torch.lstm_cell {times[1]:7.1f} us  "
+              f"largest difference {gap:.1e}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--navigators", default="heuristic,policies/ppo,policies/ppo-lstm-8")
     parser.add_argument("--shields", default="off,mask")
     parser.add_argument("--sizes", default="1,8,64")
+    parser.add_argument("--kernels", action="store_true", help="time the LSTM kernels only")
     args = parser.parse_args()
     torch.set_num_threads(1)
+    if args.kernels:
+        kernels()
+        return
     for name in args.navigators.split(","):
         for shield in args.shields.split(","):
             nav = build_navigator(name, shield)
