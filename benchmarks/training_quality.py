@@ -39,6 +39,7 @@ from assure.fileio import sha256_file
 from assure.results.layout_source import RandomLayouts, SuiteFile
 from assure.scenarios import generate_suite
 from assure.scenarios.registry import FAMILIES
+from assure.world.geometry import boxed_starts
 from assure.world.suite import save_suite
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -70,7 +71,13 @@ def campaign_rows(cfg, name: str, folder: Path, shield: str, episodes: int) -> l
     for size, k in cfg.paper.configurations:
         src = RandomLayouts(size, k, paper_seed(cfg.seed, size, k), episodes)
         units = split({**base, "suite": f"paper-{size}-{k}", "source": src}, episodes, cfg.chunk)
-        rows.append({"size": size, "n_obstacles": k, **summarize(run_units(units))})
+        result, batch = run_units(units), src.batch()
+        if list(result.columns["layout"]) != list(batch.labels):
+            raise SystemExit("training_quality: units out of layout order")
+        boxed = boxed_starts(batch.blocked, batch.start)
+        forced = int((boxed & (result.columns["outcome"] == "collision")).sum())
+        rows.append({"size": size, "n_obstacles": k, **summarize(result),
+                     "boxed_starts": int(boxed.sum()), "collisions_on_boxed_starts": forced})
     return rows
 
 
@@ -153,13 +160,14 @@ def targets(rows: list[dict], edge: dict, fresh: dict, shield: str) -> dict:
 
 def print_block(name: str, shield: str, rows: list[dict], edge: dict, fresh: dict) -> None:
     head = "".join(f"{r['size']}/{r['n_obstacles']}".rjust(9) for r in rows)
-    print(f"\n== {name} shield={shield}\n{'':<22}{head}")
-    for key, fmt in (("successes", "d"), ("collisions", "d"), ("timeouts", "d"),
+    print(f"\n== {name} shield={shield}\n{'':<27}{head}")
+    for key, fmt in (("successes", "d"), ("collisions", "d"),
+                     ("collisions_on_boxed_starts", "d"), ("timeouts", "d"),
                      ("success_rate_solvable", ".4f"), ("fallback_share", ".4f")):
         if all(r.get(key) is not None for r in rows):
-            print(f"{key:<22}" + "".join(f"{r[key]:>9{fmt}}" for r in rows))
+            print(f"{key:<27}" + "".join(f"{r[key]:>9{fmt}}" for r in rows))
     if shield == "off":
-        print(f"{'paper best':<22}" + "".join(f"{b:>9d}" for b in paper_best()))
+        print(f"{'paper best':<27}" + "".join(f"{b:>9d}" for b in paper_best()))
     for fam, d in sorted({**edge, "fresh-cul-de-sac (inside)": fresh}.items()):
         share = f" fallback share {d['fallback_share']:.4f}" if "fallback_share" in d else ""
         print(f"  {fam:<26} {d['successes']:>4}/{d['episodes']:<4} "

@@ -154,3 +154,23 @@ def is_solvable(blocked: np.ndarray, start: np.ndarray, goal: np.ndarray) -> np.
     rows = np.arange(labels.shape[0])
     at_start = labels[rows, start[:, 0], start[:, 1]]
     return (at_start != 0) & (at_start == labels[rows, goal[:, 0], goal[:, 1]])
+
+
+def boxed_starts(blocked: np.ndarray, start: np.ndarray) -> np.ndarray:
+    """Bool per grid: is every neighbour of the start an obstacle or off the grid?
+
+    On such a layout every move collides, so a navigator that cannot halt (the paper's four
+    moves) collides at its first step whatever it has learned; the mask shield halts there.
+
+    Example:
+        >>> walls = np.zeros((1, 3, 3), dtype=bool)
+        >>> walls[0, 1, 0] = walls[0, 0, 1] = True
+        >>> boxed_starts(walls, np.array([[0, 0]])).tolist()
+        [True]
+    """
+    padded = np.pad(np.asarray(blocked, dtype=bool), ((0, 0), (1, 1), (1, 1)),
+                    constant_values=True)
+    rows = np.arange(padded.shape[0])
+    x, y = start[:, 0] + 1, start[:, 1] + 1
+    return (padded[rows, x, y + 1] & padded[rows, x + 1, y]
+            & padded[rows, x, y - 1] & padded[rows, x - 1, y])

@@ -7,6 +7,7 @@ from hypothesis import strategies as st
 
 from assure.world.geometry import (
     UNREACHABLE,
+    boxed_starts,
     distance_fields,
     is_solvable,
     open_fields,
@@ -117,3 +118,14 @@ def test_open_fields_are_the_searched_fields_of_open_grids(n: int, until: bool) 
     stop = np.stack([rng.integers(0, 13, n), rng.integers(0, 9, n)], axis=1) if until else None
     want = distance_fields(np.zeros((n, *size), bool), goal, stop)
     np.testing.assert_array_equal(open_fields(size, goal, stop), want)
+
+
+def test_boxed_starts_are_the_starts_with_no_free_neighbour() -> None:
+    layouts = sample_layouts((8, 8), 40, 300, seed=5)
+    boxed = boxed_starts(layouts.blocked, layouts.start)
+    for b in range(len(layouts)):
+        x, y = layouts.start[b]
+        free = [0 <= x + dx < 8 and 0 <= y + dy < 8 and not layouts.blocked[b, x + dx, y + dy]
+                for dx, dy in ((0, 1), (1, 0), (0, -1), (-1, 0))]
+        assert boxed[b] == (not any(free))
+    assert 0 < boxed.sum() < len(layouts)  # both kinds occur, so the check can fail
