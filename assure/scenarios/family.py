@@ -9,7 +9,7 @@ with the family's name and every parameter, so a suite can say what each layout 
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
@@ -108,6 +108,10 @@ class Family(ABC):
         obstacle list cost a third of the time). A draft the Layout would refuse is refused
         here too."""
         draft, p = self._draft(size, params, seed)
+        return self._grid(draft, p, seed)
+
+    def _grid(self, draft: Draft, p: dict[str, Any], seed: int
+              ) -> tuple[np.ndarray, Cell, Cell]:
         cells = _cells(draft)
         if len(set(cells)) != len(cells) or draft.start == draft.goal:
             self._layout(draft, p, seed, None)  # raises the Layout's own error
@@ -121,20 +125,35 @@ class Family(ABC):
                ) -> tuple[Draft, dict[str, Any]]:
         """The first draft of the seed's tries that keeps the family's promise, and the
         resolved parameters; ParamError when none does."""
+        size, p, rng, draft = self._first_try(size, params, seed)
+        if draft is not None and draft_solvable(draft) == self.solvable:
+            return draft, p
+        return self._more_tries(size, p, rng), p
+
+    def _first_try(self, size: Size, params: Mapping[str, Any] | None, seed: int
+                   ) -> tuple[Size, dict[str, Any], np.random.Generator, Draft | None]:
+        """The checked size and parameters, the seed's generator and its first draft
+        (None: that try failed), before the solvability check."""
         size = (int(size[0]), int(size[1]))
         p = self.resolve(params)
         if min(size) < 3:
             raise ParamError("size", f"{size[0]}x{size[1]}: families need at least 3x3")
         self.check(size, p)
         rng = np.random.default_rng(seed)
-        for _ in range(self.max_tries):
-            draft = self.build(size, p, rng)
-            if draft is None:
-                continue
-            if self.symmetric:
-                draft = random_symmetry(draft, rng)
-            if draft_solvable(draft) == self.solvable:
-                return draft, p
+        return size, p, rng, self._try(size, p, rng)
+
+    def _try(self, size: Size, p: dict[str, Any], rng: np.random.Generator) -> Draft | None:
+        draft = self.build(size, p, rng)
+        if draft is not None and self.symmetric:
+            draft = random_symmetry(draft, rng)
+        return draft
+
+    def _more_tries(self, size: Size, p: dict[str, Any], rng: np.random.Generator) -> Draft:
+        """Tries 2 to ``max_tries`` (the first one failed), drawn from the same ``rng``."""
+        for _ in range(self.max_tries - 1):
+            draft = self._try(size, p, rng)
+            if draft is not None and draft_solvable(draft) == self.solvable:
+                return draft
         promise = "solvable" if self.solvable else "unsolvable"
         key = self.retry_key or next(iter(self.defaults), "size")
         raise ParamError(
@@ -187,14 +206,40 @@ def _typed(key: str, value: Any, default: Any, choices: tuple[str, ...] | None) 
 
 def draft_solvable(draft: Draft) -> bool:
     """Can the draft's start reach its goal (off-grid obstacles ignored)."""
-    w, h = draft.size
-    grid = np.zeros((1, w, h), dtype=bool)
-    for x, y in draft.obstacles:
-        if 0 <= x < w and 0 <= y < h:
-            grid[0, x, y] = True
-    grid[0, draft.start[0], draft.start[1]] = False
-    grid[0, draft.goal[0], draft.goal[1]] = False
-    return bool(is_solvable(grid, np.array([draft.start]), np.array([draft.goal]))[0])
+    return bool(drafts_solvable([draft])[0])
+
+
+def drafts_solvable(drafts: Sequence[Draft]) -> np.ndarray:
+    """:func:`draft_solvable` for drafts of one grid size, in one labelling pass."""
+    w, h = drafts[0].size
+    grid = np.zeros((len(drafts), w, h), dtype=bool)
+    for i, draft in enumerate(drafts):
+        for x, y in draft.obstacles:
+            if 0 <= x < w and 0 <= y < h:
+                grid[i, x, y] = True
+        grid[i, draft.start[0], draft.start[1]] = False
+        grid[i, draft.goal[0], draft.goal[1]] = False
+    return is_solvable(grid, np.array([d.start for d in drafts]).reshape(-1, 2),
+                       np.array([d.goal for d in drafts]).reshape(-1, 2))
+
+
+def generate_grids(jobs: Sequence[tuple[Family, Mapping[str, Any] | None, int]], size: Size
+                   ) -> list[tuple[np.ndarray, Cell, Cell]]:
+    """``family.generate_grid(size, params, seed)`` for every job, the same grids: each
+    job's first draft is checked for solvability in one batched labelling (most first
+    drafts keep the promise); a job whose first draft fails goes on as generate_grid does,
+    with the same generator."""
+    firsts = [fam._first_try(size, params, seed) for fam, params, seed in jobs]
+    drafted = [i for i, first in enumerate(firsts) if first[3] is not None]
+    flags = np.zeros(len(jobs), dtype=bool)
+    if drafted:
+        flags[drafted] = drafts_solvable([firsts[i][3] for i in drafted])  # type: ignore[misc]
+    out = []
+    for (fam, _, seed), (checked, p, rng, draft), ok in zip(jobs, firsts, flags, strict=True):
+        if draft is None or bool(ok) != fam.solvable:
+            draft = fam._more_tries(checked, p, rng)
+        out.append(fam._grid(draft, p, seed))
+    return out
 
 
 def transform_cell(cell: Cell, size: Size, code: int) -> Cell:

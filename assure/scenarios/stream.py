@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from assure.errors import InputError
-from assure.scenarios.family import ParamError
+from assure.scenarios.family import ParamError, generate_grids
 from assure.scenarios.generate import layout_seed
 from assure.scenarios.registry import get_family
 from assure.scenarios.seeds import layout_seeds, seeded
@@ -104,9 +104,11 @@ class FamilyStream:
         """Layouts ``first .. first + n - 1`` of the stream."""
         js = np.arange(first, first + n)
         numbers = np.unique(js // REUSE)
-        bases = {b: self.base(b, s) for b, s in zip(numbers.tolist(),
-                                                    layout_seeds(self.seed, numbers).tolist(),
-                                                    strict=True)}
+        jobs = [(get_family(self.recipes[b % len(self.recipes)]["family"]),
+                 self.recipes[b % len(self.recipes)]["params"], seed)
+                for b, seed in zip(numbers.tolist(), layout_seeds(self.seed, numbers).tolist(),
+                                   strict=True)]
+        bases = dict(zip(numbers.tolist(), generate_grids(jobs, self.size), strict=True))
         bare = np.stack([bases[j // REUSE][0] for j in js])
         start = np.array([bases[j // REUSE][1] for j in js], dtype=np.int64).reshape(n, 2)
         goal = np.array([bases[j // REUSE][2] for j in js], dtype=np.int64).reshape(n, 2)
