@@ -140,10 +140,14 @@ def columns_summary(kind: str, parts: list[dict[str, np.ndarray]]) -> dict[str, 
     out = summarize(EvalResult(kind, True, cols))
     out["takeover_episodes"] = int((cols["rta_takeovers"] > 0).sum())
     out["moves"] = int(cols["steps"].sum())
+    ok = cols["optimal"] != UNREACHABLE  # on an unsolvable layout the fallback flies until
+    out["fallback_share_solvable"] = float(  # it has proved the goal unreachable
+        cols["fallback_steps"][ok].sum() / max(int(cols["steps"][ok].sum()), 1))
     return out
 
 
 KEYS = ("successes", "collisions", "success_rate_solvable", "fallback_share",
+        "fallback_share_solvable",
         "fallback_steps", "moves", "rta_takeovers", "takeover_episodes", "mean_success_length")
 
 

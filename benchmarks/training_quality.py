@@ -39,7 +39,7 @@ from assure.fileio import sha256_file
 from assure.results.layout_source import RandomLayouts, SuiteFile
 from assure.scenarios import generate_suite
 from assure.scenarios.registry import FAMILIES
-from assure.world.geometry import boxed_starts
+from assure.world.geometry import UNREACHABLE, boxed_starts
 from assure.world.suite import save_suite
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -77,8 +77,19 @@ def campaign_rows(cfg, name: str, folder: Path, shield: str, episodes: int) -> l
         boxed = boxed_starts(batch.blocked, batch.start)
         forced = int((boxed & (result.columns["outcome"] == "collision")).sum())
         rows.append({"size": size, "n_obstacles": k, **summarize(result),
-                     "boxed_starts": int(boxed.sum()), "collisions_on_boxed_starts": forced})
+                     "boxed_starts": int(boxed.sum()), "collisions_on_boxed_starts": forced,
+                     **solvable_share(result.columns)})
     return rows
+
+
+def solvable_share(cols: dict[str, np.ndarray]) -> dict[str, float]:
+    """Behind an RTA: the fallback share of moves on the solvable layouts alone (on an
+    unsolvable one the fallback flies until it has proved the goal unreachable)."""
+    if "fallback_steps" not in cols:
+        return {}
+    ok = cols["optimal"] != UNREACHABLE
+    moves = int(cols["steps"][ok].sum())
+    return {"fallback_share_solvable": float(cols["fallback_steps"][ok].sum() / max(moves, 1))}
 
 
 def edge_rows(cfg, name: str, folder: Path, shield: str, suite: Path) -> dict[str, dict]:
@@ -163,7 +174,8 @@ def print_block(name: str, shield: str, rows: list[dict], edge: dict, fresh: dic
     print(f"\n== {name} shield={shield}\n{'':<27}{head}")
     for key, fmt in (("successes", "d"), ("collisions", "d"),
                      ("collisions_on_boxed_starts", "d"), ("timeouts", "d"),
-                     ("success_rate_solvable", ".4f"), ("fallback_share", ".4f")):
+                     ("success_rate_solvable", ".4f"), ("fallback_share", ".4f"),
+                     ("fallback_share_solvable", ".4f")):
         if all(r.get(key) is not None for r in rows):
             print(f"{key:<27}" + "".join(f"{r[key]:>9{fmt}}" for r in rows))
     if shield == "off":
