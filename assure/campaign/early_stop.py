@@ -13,6 +13,7 @@ backend or a resume.
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -23,7 +24,7 @@ from assure.backends import get_backend
 from assure.campaign.config import CampaignConfig
 from assure.campaign.config_early import listed
 from assure.campaign.context import CampaignContext
-from assure.campaign.units import Unit, execute
+from assure.campaign.units import Unit, bundles, execute, execute_bundle
 from assure.results.candidate import Candidate
 from assure.results.layout_source import RandomLayouts
 from assure.safety import load_requirements
@@ -212,11 +213,16 @@ def evaluate(ctx: CampaignContext, units: list[Unit], backend: str | None,
         wave += [u for u in (m.advance(ctx.store, done) for m in runs.values()) if u]
         if not wave:
             break
-        for unit, columns in run_units(run, wave, workers or ctx.cfg.workers):
-            ctx.store.put(unit.store_key, unit.spec(), columns)
-            done.add(unit.store_key)
-            n_run += 1
-            report("evaluate", n_run, total)
+        # The campaign's own units fly in bundles (one batch per bundle); another ``run``
+        # (a test's) unit by unit.
+        items, fn = ((bundles(wave), execute_bundle) if run is execute
+                     else ([(u,) for u in wave], _each(run)))
+        for bundle, results in run_units(fn, items, workers or ctx.cfg.workers):
+            for unit, columns in zip(bundle, results, strict=True):
+                ctx.store.put(unit.store_key, unit.spec(), columns)
+                done.add(unit.store_key)
+                n_run += 1
+                report("evaluate", n_run, total)
         wave = []
     report("evaluate", total, total)
     used_keys = {u.store_key for m in runs.values() for u in m.units[:m.used]}
@@ -230,3 +236,12 @@ def evaluate(ctx: CampaignContext, units: list[Unit], backend: str | None,
                      f"decided; {flown:,} of their {planned:,} planned episodes flown "
                      f"({planned - flown:,} saved)")
     return Evaluated(n_run, used, stops, notes)
+
+
+def _each(run: Callable[[Unit], dict[str, Any]]) -> Callable[[tuple[Unit, ...]], list]:
+    """``run`` over a bundle's units one by one (picklable: a partial of a module function)."""
+    return functools.partial(_run_each, run)
+
+
+def _run_each(run: Callable[[Unit], dict[str, Any]], units: tuple[Unit, ...]) -> list:
+    return [run(u) for u in units]

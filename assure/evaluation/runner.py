@@ -72,7 +72,18 @@ def run_batch(
     come from that pair alone (:mod:`assure.world.streams`), whatever else is in the batch.
     """
     rows = np.arange(len(layouts)) if index is None else np.asarray(index)
-    streams = EpisodeStreams.of_run(seed, rows)
+    world, state = fly(navigator, layouts, EpisodeStreams.of_run(seed, rows),
+                       deterministic=deterministic, max_steps=max_steps,
+                       disturbance=disturbance)
+    return {**world_columns(world, layouts, optimal_lengths(layouts)),
+            **navigator.episode_stats(state)}
+
+
+def fly(navigator: Navigator, layouts: LayoutBatch, streams: EpisodeStreams, *,
+        deterministic: bool, max_steps: int, disturbance: Disturbance | None
+        ) -> tuple[GridBatch, Any]:
+    """Every episode of ``layouts`` flown to its end (row r draws from ``streams`` row r);
+    the finished world and the navigator's last state."""
     world = GridBatch(layouts, max_steps=max_steps)
     view = world.view()
     state = navigator.initial_state(len(world), view)
@@ -87,17 +98,22 @@ def run_batch(
         world.step(actions)
         view = world.view()
         step += 1
-    columns = {
+    return world, state
+
+
+def world_columns(world: GridBatch, layouts: LayoutBatch, optimal: np.ndarray
+                  ) -> dict[str, np.ndarray]:
+    """The per-episode columns every run has, in their order (``optimal``: the layouts'
+    shortest path lengths)."""
+    return {
         "layout": np.asarray(world.labels, dtype=object),
         "size": np.full(len(world), layouts.size[0]),
         "obstacles": layouts.blocked.sum(axis=(1, 2)),
         "outcome": np.asarray(OUTCOME_NAMES, dtype=object)[world.outcome],
         "steps": world.steps.copy(),
         "reward": world.returns.copy(),
-        "optimal": optimal_lengths(layouts),
+        "optimal": optimal,
     }
-    columns.update(navigator.episode_stats(state))
-    return columns
 
 
 def _concat(parts: Sequence[dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
