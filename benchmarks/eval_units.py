@@ -31,13 +31,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from campaign_profile import unit_kind  # noqa: E402
 
 import assure.training  # noqa: E402,F401  (registers the policy-folder loader)
+from assure.campaign.bundling import bundles, execute_bundle  # noqa: E402
 from assure.campaign.config import load_campaign  # noqa: E402
 from assure.campaign.context import CampaignContext  # noqa: E402
 from assure.campaign.plan import declared_candidates, plan_units, with_candidates  # noqa: E402
 from assure.campaign.store import ResultStore  # noqa: E402
 from assure.campaign.streams import Stream, on_stream, stream_record  # noqa: E402
 from assure.campaign.suites import prepare_suites  # noqa: E402
-from assure.campaign.units import bundles, execute_bundle  # noqa: E402
 from assure.safety import signing  # noqa: E402
 
 
@@ -79,7 +79,7 @@ def main() -> None:
             for unit, columns in zip(group, results, strict=True):
                 seconds[unit_kind(unit)] += spent * (unit.stop - unit.start) / episodes
                 steps[unit_kind(unit)] += int(columns["steps"].sum())
-                digests[unit.store_key] = digest(columns)
+                digests[unit.key] = digest(columns)  # the content key: code-independent
     if args.digest:
         Path(args.digest).write_text(json.dumps(digests, indent=0, sort_keys=True))
     print(f"{'kind':<45} {'s':>8} {'steps':>10} {'us/step':>8}")

@@ -21,10 +21,11 @@ from pathlib import Path
 from typing import Any
 
 from assure.backends import get_backend
+from assure.campaign.bundling import bundles, execute_bundle
 from assure.campaign.config import CampaignConfig
 from assure.campaign.config_early import listed
 from assure.campaign.context import CampaignContext
-from assure.campaign.units import Unit, bundles, execute, execute_bundle
+from assure.campaign.units import Unit, execute
 from assure.results.candidate import Candidate
 from assure.results.layout_source import RandomLayouts
 from assure.safety import load_requirements

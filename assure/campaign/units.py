@@ -13,14 +13,12 @@ from __future__ import annotations
 
 import hashlib
 import json
-from collections.abc import Sequence
 from dataclasses import dataclass, field, fields
 from typing import Any
 
 import numpy as np
 
 from assure.evaluation.build import build_navigator
-from assure.evaluation.bundle import Part, run_parts
 from assure.evaluation.runner import evaluate_layouts, run_batch
 from assure.results.conditions import MoveMode, RunConditions
 from assure.results.layout_source import LayoutSource, RandomLayouts, content_key
@@ -129,76 +127,6 @@ def split(
     return [Unit(start=i, stop=min(i + chunk, n), **template) for i in range(0, n, chunk)]
 
 
-BUNDLE_EPISODES = 8000
-"""Episodes flown in one bundle at most (assure.evaluation.bundle): enough to share a tail
-among the fault study's runs or a policy's paper configurations of one grid size, and
-leaves the waves in pieces for every worker."""
-
-
-def bundles(units: Sequence[Unit], cap: int = BUNDLE_EPISODES) -> list[tuple[Unit, ...]]:
-    """The units in bundles that :func:`execute_bundle` flies as one batch: random layouts
-    of one grid size, flown by one navigator behind one shield, with the same step limit,
-    move mode and risk model, and either all with faults or none; at most ``cap`` episodes
-    a bundle. Largest first, so the last ones to finish are small."""
-    groups: dict[tuple[Any, ...], list[list[Unit]]] = {}
-    out: list[list[Unit]] = []
-    for unit in units:
-        key = _bundle_key(unit)
-        if key is None:
-            out.append([unit])
-            continue
-        open_ = groups.setdefault(key, [])
-        if not open_ or _episodes(open_[-1]) + unit.stop - unit.start > cap:
-            open_.append([])
-            out.append(open_[-1])
-        open_[-1].append(unit)
-    cost = {id(b): _episodes(b) * _cells(b[0]) for b in out}
-    return [tuple(b) for b in sorted(out, key=lambda b: -cost[id(b)])]
-
-
-UNBUNDLED = frozenset({"planner"})
-"""Navigators flown run by run: the complete planner has no long tails (it never loops), and
-its cost is its searches, whose wavefronts a batch of mixed configurations makes longer
-(36.2 s bundled against 30.2 s, benchmarks/eval_units.py --kind planner)."""
-
-
-def _bundle_key(unit: Unit) -> tuple[Any, ...] | None:
-    if not isinstance(unit.source, RandomLayouts) or unit.navigator in UNBUNDLED:
-        return None
-    return (unit.navigator_path, unit.navigator_sha256, unit.shield, unit.risk,
-            unit.deterministic, unit.max_steps, unit.source.size, unit.faults is None)
-
-
-def _episodes(units: Sequence[Unit]) -> int:
-    return sum(u.stop - u.start for u in units)
-
-
-def _cells(unit: Unit) -> int:
-    size = getattr(unit.source, "size", 0)
-    return int(size) * int(size)
-
-
-def execute_bundle(units: tuple[Unit, ...]) -> list[dict[str, np.ndarray]]:
-    """Each unit's columns, as :func:`execute` gives them; a bundle of several from
-    :func:`bundles` is flown as one batch (assure.evaluation.bundle)."""
-    if len(units) == 1:
-        return [execute(units[0])]
-    first = units[0]
-    navigator = build_navigator(first.navigator_path, first.shield, risk_options(first.risk),
-                                reuse=True)
-    parts = [Part(_random_batch(u), u.episode_seed, np.arange(u.start, u.stop), u.faults)
-             for u in units]
-    return run_parts(navigator, parts, deterministic=first.deterministic,
-                     max_steps=first.max_steps)
-
-
-def _random_batch(unit: Unit) -> Any:
-    src = unit.source
-    if not isinstance(src, RandomLayouts):
-        raise TypeError("only units of random layouts are bundled")
-    return src.batch(unit.stop).subset(slice(unit.start, unit.stop))
-
-
 def execute(unit: Unit) -> dict[str, np.ndarray]:
     """Evaluate one unit; a pure function of the unit (safe in any process)."""
     navigator = build_navigator(unit.navigator_path, unit.shield, risk_options(unit.risk),
@@ -208,8 +136,8 @@ def execute(unit: Unit) -> dict[str, np.ndarray]:
     src = unit.source
     if isinstance(src, RandomLayouts):
         index = np.arange(unit.start, unit.stop)
-        return run_batch(navigator, _random_batch(unit), seed=unit.episode_seed, index=index,
-                         **kw)
+        batch = src.batch(unit.stop).subset(slice(unit.start, unit.stop))
+        return run_batch(navigator, batch, seed=unit.episode_seed, index=index, **kw)
     layouts = src.layouts()[unit.start : unit.stop]
     return evaluate_layouts(navigator, layouts, seed=unit.episode_seed, first=unit.start,
                             **kw).columns

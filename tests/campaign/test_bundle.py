@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 import assure.training  # noqa: F401  (registers the policy-folder loader)
-from assure.campaign.units import Unit, bundles, execute, execute_bundle
+from assure.campaign.bundling import bundles, execute_bundle
+from assure.campaign.units import Unit, execute
 from assure.evaluation import bundle as bundle_module
 from assure.results.layout_source import RandomLayouts
 from assure.shield.faults import parse_faults
@@ -89,14 +89,30 @@ def test_bundles_hold_one_navigator_shield_size_and_fault_presence_within_the_ca
     assert cost == sorted(cost, reverse=True)  # largest first
 
 
-def test_units_of_stored_suites_are_flown_one_by_one(tmp_path):
+def _suite_unit(path, sha: str, n: int, fault: str = "none", start: int = 0) -> Unit:
     from assure.results.layout_source import SuiteFile
+
+    return Unit(navigator=LSTM, navigator_path=LSTM, navigator_sha256="", shield="mask",
+                fault=fault, suite=path.stem, source=SuiteFile(str(path), sha), start=start,
+                stop=start + n, deterministic=False, max_steps=150)
+
+
+@pytest.mark.parametrize("fault", ["none", "sensor-burst=0.2"])
+def test_suite_units_of_mixed_grid_sizes_keep_their_layout_order(tmp_path, fault):
+    from assure.fileio import sha256_file
     from assure.world.sampling import sample_layouts
     from assure.world.suite import save_suite
 
-    path = save_suite(tmp_path / "s.json", sample_layouts((8, 8), 6, 4, 1).layouts())
-    unit = Unit(navigator="heuristic", navigator_path="heuristic", navigator_sha256="",
-                shield="off", fault="none", suite="s", source=SuiteFile(str(path), "x"),
-                start=0, stop=4, deterministic=False, max_steps=40)
-    assert bundles([unit, unit]) == [(unit,), (unit,)]
-    np.testing.assert_array_equal(execute_bundle((unit,))[0]["steps"], execute(unit)["steps"])
+    mixed = [lay for pair in zip(sample_layouts((8, 8), 10, 12, 1).layouts(),
+                                 sample_layouts((12, 12), 30, 12, 2).layouts(), strict=True)
+             for lay in pair]  # sizes alternate, so each unit's columns must be put back
+    a = save_suite(tmp_path / "a.json", mixed)
+    b = save_suite(tmp_path / "b.json", sample_layouts((12, 12), 40, 20, 3).layouts())
+    units = (_suite_unit(a, sha256_file(a), 16, fault, start=4),
+             _suite_unit(b, sha256_file(b), 20, fault))
+    out = bundles(units)
+    assert len(out) == 1 and len(out[0]) == 2
+    alone = [execute(u) for u in units]
+    assert len(set(alone[0]["size"].tolist())) == 2
+    for got, want in zip(execute_bundle(out[0]), alone, strict=True):
+        _same(got, want)
