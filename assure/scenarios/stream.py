@@ -21,6 +21,7 @@ import numpy as np
 
 from assure.errors import InputError
 from assure.scenarios.family import ParamError, generate_grids
+from assure.scenarios.floyd import chosen_sets, words_needed
 from assure.scenarios.generate import layout_seed
 from assure.scenarios.registry import get_family
 from assure.scenarios.seeds import layout_seeds, seeded
@@ -117,17 +118,23 @@ class FamilyStream:
 
     def _clutter(self, bare: np.ndarray, start: np.ndarray, goal: np.ndarray,
                  js: np.ndarray) -> np.ndarray:
-        """Each grid with its first solvable scatter of clutter (tries checked in batches)."""
+        """Each grid with its first solvable scatter of clutter (tries checked in batches of
+        at most CLUTTER_ROWS grids: every grid's tries are its own)."""
+        return np.concatenate([
+            self._clutter_rows(bare[lo:lo + CLUTTER_ROWS], start[lo:lo + CLUTTER_ROWS],
+                               goal[lo:lo + CLUTTER_ROWS], js[lo:lo + CLUTTER_ROWS])
+            for lo in range(0, len(js), CLUTTER_ROWS)]) if len(js) else bare.copy()
+
+    def _clutter_rows(self, bare: np.ndarray, start: np.ndarray, goal: np.ndarray,
+                      js: np.ndarray) -> np.ndarray:
         out, todo = bare.copy(), np.arange(len(js))
         tries = [(t, level) for level in LEVELS for t in range(CLUTTER_TRIES)]
-        free: dict[int, np.ndarray] = {}  # a grid's free cells are the same at every try
+        free = FreeCells(bare, start, goal)  # a grid's free cells are the same at every try
         for t, (_, level) in enumerate(tries):
             k = int(round(self.clutter * level))
             if todo.size == 0 or k == 0:
                 break
-            gens = seeded(layout_seeds(self.seed, js[todo], t + 1))
-            tried = np.stack([_scatter(bare[i], _free(free, int(i), bare, start, goal), gen, k)
-                              for i, gen in zip(todo, gens, strict=True)])
+            tried = free.scatter(todo, layout_seeds(self.seed, js[todo], t + 1), k)
             ok = is_solvable(tried, start[todo], goal[todo])
             out[todo[ok]] = tried[ok]
             todo = todo[~ok]
@@ -139,21 +146,46 @@ class FamilyStream:
                 "clutter": self.clutter}
 
 
-def _scatter(grid: np.ndarray, free: np.ndarray, rng: np.random.Generator, k: int
-             ) -> np.ndarray:
-    """``grid`` with ``k`` of its ``free`` cells blocked, drawn by ``rng``
-    (``default_rng(layout_seed(seed, j, t + 1))`` for layout j's try t)."""
-    flat = grid.ravel().copy()
-    flat[rng.choice(free, size=min(k, free.size), replace=False)] = True
-    return flat.reshape(grid.shape)
+CLUTTER_ROWS = 4096
+"""Grids whose clutter is drawn together (bounds the free-cell table's memory)."""
 
 
-def _free(cache: dict[int, np.ndarray], i: int, bare: np.ndarray, start: np.ndarray,
-          goal: np.ndarray) -> np.ndarray:
-    """Flat indices of grid ``i``'s free cells but its start and goal (kept in ``cache``)."""
-    if i not in cache:
-        h = bare.shape[2]
-        free = np.flatnonzero(~bare[i].ravel())
-        cache[i] = free[(free != start[i, 0] * h + start[i, 1])
-                        & (free != goal[i, 0] * h + goal[i, 1])]
-    return cache[i]
+class FreeCells:
+    """The free cells of a stack of bare grids (start and goal excluded), ascending, and
+    scatters of clutter over them: ``rng.choice(free, size=min(k, free.size),
+    replace=False)`` blocked, with ``rng = default_rng(seed)`` per grid and try, drawn for
+    all the grids at once (assure.scenarios.floyd)."""
+
+    def __init__(self, bare: np.ndarray, start: np.ndarray, goal: np.ndarray) -> None:
+        n, _, h = bare.shape
+        self.bare = bare
+        self.free = ~bare.reshape(n, -1)
+        rows = np.arange(n)
+        self.free[rows, start[:, 0] * h + start[:, 1]] = False
+        self.free[rows, goal[:, 0] * h + goal[:, 1]] = False
+        self.count = self.free.sum(axis=1)
+        self.rank = np.cumsum(self.free, axis=1, dtype=np.int32) - 1
+        """Per cell, its place among its grid's free cells (where it is free)."""
+
+    def of(self, i: int) -> np.ndarray:
+        return np.flatnonzero(self.free[i])
+
+    def scatter(self, todo: np.ndarray, seeds: np.ndarray, k: int) -> np.ndarray:
+        """Grids ``todo`` with ``k`` (or all, if fewer) of their free cells blocked."""
+        tried = self.bare[todo].copy()
+        flat = tried.reshape(len(todo), -1)
+        pops = self.count[todo]
+        every = pops <= k  # fewer free cells than clutter: all of them, whatever the draws
+        flat[every] |= self.free[todo[every]]
+        some = np.flatnonzero(~every)
+        if some.size:
+            words = words_needed(k)
+            raw = np.stack([gen.bit_generator.random_raw(words) for gen in seeded(seeds[some])])
+            mask, exact = chosen_sets(raw, pops[some], k)
+            place = np.clip(self.rank[todo[some]], 0, mask.shape[1] - 1)
+            flat[some] |= np.take_along_axis(mask, place, axis=1) & self.free[todo[some]]
+            for r in some[~exact]:  # a draw numpy would take again: numpy's own answer
+                flat[r] = self.bare[todo[r]].ravel()
+                gen = np.random.default_rng(int(seeds[r]))
+                flat[r, gen.choice(self.of(todo[r]), size=k, replace=False)] = True
+        return tried
