@@ -11,7 +11,7 @@ Nothing an episode does depends on the other rows of its batch: its random draws
 own row's (assure.world.streams), the world and the navigators are vectorised row by row,
 and each part keeps its own fault model, flown on its own rows (:class:`RowFaults`). So
 :func:`run_parts` gives every part the columns :func:`~assure.evaluation.runner.run_batch`
-gives it alone (tests/evaluation/test_bundle.py compares them field by field).
+gives it alone (tests/campaign/test_bundle.py compares them field by field).
 """
 
 from __future__ import annotations
