@@ -8,6 +8,8 @@ import json
 import sqlite3
 from pathlib import Path
 
+import numpy as np
+
 from assure.campaign.run import run_campaign
 from assure.fileio import sha256_file
 from assure.gate import run_gate
@@ -138,6 +140,37 @@ def test_a_patched_environment_is_caught_by_re_execution(tmp_path, mlp_policy, m
     monkeypatch.setattr(campaign_run, "execute", patched)
     run_campaign(write_project(root, mlp_policy, max_steps=6), out=root / "out")
     monkeypatch.undo()
+    result = _gate(root / "out")
+    assert not result.passed
+    assert any("re-execution: unit" in f for f in result.forged), result.forged
+
+
+def test_a_bundle_flown_wrong_is_caught_by_re_execution(tmp_path, mlp_policy, monkeypatch):
+    # The campaign flies units in bundles (assure.campaign.bundling); the gate re-executes
+    # its sample unit by unit. A bundled batch that reported other episodes than the units
+    # alone (here: every episode of a bundle of several that did not collide, a success)
+    # must not pass.
+    import assure.campaign.early_stop as early_stop
+
+    from .conftest import write_project
+
+    real, sizes = early_stop.execute_bundle, []
+
+    def wrong(units):
+        sizes.append(len(units))
+        out = real(units)
+        if len(units) > 1:
+            for columns in out:
+                columns["outcome"] = np.where(columns["outcome"] == "collision",
+                                              columns["outcome"], "success").astype(object)
+        return out
+
+    root = tmp_path / "bundled"
+    monkeypatch.setattr(early_stop, "execute_bundle", wrong)
+    two = {"episodes": 40, "configurations": [[12, 10], [12, 20]]}  # one grid size: a bundle
+    run_campaign(write_project(root, mlp_policy, max_steps=6, paper=two), out=root / "out")
+    monkeypatch.undo()
+    assert max(sizes) > 1  # the campaign did fly bundles of several units
     result = _gate(root / "out")
     assert not result.passed
     assert any("re-execution: unit" in f for f in result.forged), result.forged
