@@ -65,6 +65,8 @@ def _episodes(units: Sequence[Unit]) -> int:
 
 
 def _cells(unit: Unit) -> int:
+    """Cells of the unit's grids, for ordering bundles by cost (a stored suite's sizes are
+    not known without reading it: 32x32, the campaign's middle size, stands in)."""
     size = unit.source.size if isinstance(unit.source, RandomLayouts) else 32
     return int(size) * int(size)
 
