@@ -8,6 +8,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from assure.evaluation.loops import LoopWatch
 from assure.evaluation.memo import optimal_lengths
 from assure.navigators.base import Navigator
 from assure.world.actions import DEFAULT_MAX_STEPS, OUTCOME_NAMES
@@ -65,23 +66,32 @@ def run_batch(
     index: np.ndarray | None = None,
     max_steps: int = DEFAULT_MAX_STEPS,
     disturbance: Disturbance | None = None,
+    end_loops: bool = False,
 ) -> dict[str, np.ndarray]:
     """Step every layout's episode to its end; columns of per-episode results.
 
     Row ``r`` is episode ``index[r]`` (default ``r``) of the run ``seed``: its random draws
     come from that pair alone (:mod:`assure.world.streams`), whatever else is in the batch.
+    With ``end_loops`` (a memoryless navigator flown deterministically, without faults) an
+    episode whose drone comes back to a cell ends there as the timeout it must become
+    (:mod:`assure.evaluation.loops`): outcomes and step counts are the full run's, its
+    return is not.
     """
+    if end_loops and not (deterministic and disturbance is None
+                          and getattr(navigator, "memoryless", False)):
+        raise ValueError("end_loops: only for a memoryless navigator flown deterministically "
+                         "without faults")
     rows = np.arange(len(layouts)) if index is None else np.asarray(index)
     world, state = fly(navigator, layouts, EpisodeStreams.of_run(seed, rows),
                        deterministic=deterministic, max_steps=max_steps,
-                       disturbance=disturbance)
+                       disturbance=disturbance, end_loops=end_loops)
     return {**world_columns(world, layouts, optimal_lengths(layouts)),
             **navigator.episode_stats(state)}
 
 
 def fly(navigator: Navigator, layouts: LayoutBatch, streams: EpisodeStreams, *,
-        deterministic: bool, max_steps: int, disturbance: Disturbance | None
-        ) -> tuple[GridBatch, Any]:
+        deterministic: bool, max_steps: int, disturbance: Disturbance | None,
+        end_loops: bool = False) -> tuple[GridBatch, Any]:
     """Every episode of ``layouts`` flown to its end (row r draws from ``streams`` row r);
     the finished world and the navigator's last state."""
     world = GridBatch(layouts, max_steps=max_steps)
@@ -89,6 +99,7 @@ def fly(navigator: Navigator, layouts: LayoutBatch, streams: EpisodeStreams, *,
     state = navigator.initial_state(len(world), view)
     if hasattr(disturbance, "start"):  # stateful fault models (bursts) begin afresh
         disturbance.start(len(world))
+    loops = LoopWatch(world) if end_loops else None
     step = 0
     while not world.done.all():
         seen = disturbance.perturb_view(view, streams.at(step, "sense")) if disturbance else view
@@ -96,6 +107,8 @@ def fly(navigator: Navigator, layouts: LayoutBatch, streams: EpisodeStreams, *,
         if disturbance:
             actions = disturbance.perturb_actions(actions, view, streams.at(step, "act"))
         world.step(actions)
+        if loops is not None:
+            loops.after_step(world)
         view = world.view()
         step += 1
     return world, state

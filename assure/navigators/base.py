@@ -27,6 +27,12 @@ class Navigator(ABC):
     name: str = "navigator"
     stochastic: bool = True
     """False where every distribution row is one-hot (or zero): sampling changes nothing."""
+    memoryless: bool = False
+    """True only where the move probabilities are a function of the view alone (the drone's
+    cell, its goal, what it senses), never of memory or history. Flown deterministically
+    without faults, such a drone that comes back to a cell repeats its loop to the step
+    limit, so a judge may end the episode there as the timeout it will be
+    (:func:`assure.evaluation.runner.run_batch`, ``end_loops``)."""
 
     def initial_state(self, n: int, view: View) -> Any:
         """Per-episode memory for ``n`` drones (None for memoryless navigators)."""

@@ -61,6 +61,10 @@ class GuardedNavigator(Navigator):
     def stochastic(self) -> bool:  # type: ignore[override]
         return bool(getattr(self.inner, "stochastic", True))
 
+    @property
+    def memoryless(self) -> bool:  # type: ignore[override]
+        return bool(getattr(self.inner, "memoryless", False))
+
     def __getattr__(self, key: str) -> Any:
         if key == "inner":  # not yet set (unpickling): no recursion
             raise AttributeError(key)

@@ -25,6 +25,7 @@ class HeuristicNavigator(Navigator):
     """
 
     name = "heuristic"
+    memoryless = True  # its distribution reads the view alone
 
     def distribution(self, view: View, state: Any) -> tuple[np.ndarray, Any]:
         delta = (view.goal - view.position).astype(np.float64)

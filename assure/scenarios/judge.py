@@ -84,9 +84,13 @@ class Judge:
             np.tile(batch.blocked, (r, 1, 1)), np.tile(batch.start, (r, 1)),
             np.tile(batch.goal, (r, 1)), tuple(str(i) for i in range(n * r)),
         )
+        # A memoryless drone flown deterministically that comes back to a cell only loops
+        # on to the step limit: ended there, every verdict is the same (a failure's score
+        # reads its outcome alone), and the falsifier's failing layouts cost a few steps.
+        loops = self.deterministic and bool(getattr(self.navigator, "memoryless", False))
         cols = run_batch(
             self.navigator, tiled, deterministic=self.deterministic, seed=self.seed,
-            max_steps=self.max_steps,
+            max_steps=self.max_steps, end_loops=loops,
         )
         self.n_episodes += n * r
         out = cols["outcome"].reshape(r, n)

@@ -83,6 +83,7 @@ class PolicyNavigator(Navigator):
             raise InputError(f"{name}: observation width {width} is neither the paper's (6) "
                              f"nor the track inputs' ({input_width([TRACK])})")
         self._obs = np.empty((0, width), dtype=np.float32)
+        self.memoryless = not self.recurrent and not self.tracked  # an MLP on the view
 
     def initial_state(self, n: int, view: View) -> Any:
         inner = self._initial(n)

@@ -129,6 +129,12 @@ class GridBatch:
     def view(self) -> View:
         return View(self.observe(), self.pos.copy(), self.goal.copy(), self.size, ~self.done)
 
+    def end_as_timeouts(self, rows: np.ndarray) -> None:
+        """End running ``rows`` as the timeouts their caller has proved they will be, with
+        the step count they would reach (their return stays what they have earned)."""
+        self.outcome[rows] = TIMEOUT
+        self.steps[rows] = self.max_steps
+
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Apply one action per episode; returns (rewards, terminated, truncated).
 
