@@ -9,7 +9,7 @@ import numpy as np
 from matplotlib.ticker import MaxNLocator
 
 from assure.report.fault_view import FaultPanelSet, FaultPoint, fault_rows, panel_sets
-from assure.report.svg import figure_svg, new_figure, styled
+from assure.report.svg import figure_svg, fixed_layout, new_figure, styled
 from assure.shield.modes import ShieldMode
 
 METRICS = (("collision rate", "collision rate (95% CP)"),
@@ -78,8 +78,10 @@ def fault_panels(panel: FaultPanelSet, styles: dict[str, dict]) -> str | None:
     fig.legend(handles, labels, loc="upper center", ncol=min(4, len(labels)), fontsize=7,
                frameon=False, title="shield", title_fontsize=7)
     legend_in = 0.25 + 0.17 * math.ceil(len(labels) / 4)  # its title and rows, in inches
-    fig.tight_layout(rect=(0, 0, 1, 1 - legend_in / fig.get_figheight()))
-    return figure_svg(fig)
+    # Every label here is known (fault kinds, metrics, levels): fixed margins, no trim.
+    fixed_layout(fig, left=0.66, right=0.14, top=legend_in + 0.14, bottom=0.49,
+                 wspace=0.18, hspace=0.37)
+    return figure_svg(fig, trim=False)
 
 
 def _draw(ax, points: list[FaultPoint], what: str, style: dict, label: str) -> None:

@@ -9,8 +9,9 @@ from typing import Any
 
 import matplotlib
 import numpy as np
+from matplotlib import cbook
 
-from assure.report.svg import figure_svg, new_figure, styled
+from assure.report.svg import figure_svg, fixed_layout, new_figure, styled
 
 
 @styled
@@ -24,7 +25,10 @@ def length_boxplots(groups: dict[str, dict[str, list[int]]]) -> str | None:
     fig, axes = new_figure(2.6 * ncols, 2.4 * nrows, nrows, ncols)
     for ax, (config, boxes) in zip(axes.flat, panels.items(), strict=False):
         labels = [k for k, v in boxes.items() if len(v)]
-        ax.boxplot([boxes[k] for k in labels], showfliers=True, flierprops={"markersize": 2})
+        stats = cbook.boxplot_stats([boxes[k] for k in labels])
+        for box in stats:  # each flier drawn once: 2000 lengths repeat few values (timeouts)
+            box["fliers"] = np.unique(box["fliers"])
+        ax.bxp(stats, showfliers=True, flierprops={"markersize": 2})
         ax.set_xticks(range(1, len(labels) + 1), labels, rotation=30, ha="right", fontsize=7)
         ax.set_title(config, fontsize=8)
         # Timeouts (1000 steps) sit far above typical lengths; a log axis shows both.
@@ -32,7 +36,14 @@ def length_boxplots(groups: dict[str, dict[str, list[int]]]) -> str | None:
         ax.set_ylabel("episode length (steps, log)")
     for ax in list(axes.flat)[len(panels):]:
         ax.set_visible(False)
-    fig.tight_layout()
+    # Below each row, its longest navigator label (7 pt, at 30 degrees), then the next
+    # row's title; the trim keeps a label longer than this estimate whole.
+    longest = max(len(k) for boxes in panels.values() for k in boxes)
+    bottom = 0.35 + 0.027 * longest
+    gap = bottom + 0.17
+    panel_h = (fig.get_figheight() - 0.31 - bottom - (nrows - 1) * gap) / nrows
+    fixed_layout(fig, left=0.70, right=0.13, top=0.31, bottom=bottom, wspace=0.38,
+                 hspace=gap / max(panel_h, 0.1))
     return figure_svg(fig)
 
 
@@ -66,7 +77,7 @@ def training_curves(policy: str, log: list[dict[str, Any]]) -> str | None:
         _lesson_marks(ax, rows)
         ax.set_title(f"{policy}: {title}", fontsize=8)
         ax.set_xlabel("training steps")
-    fig.tight_layout()
+    fixed_layout(fig, left=0.42, right=0.14, top=0.31, bottom=0.54, wspace=0.2)
     return figure_svg(fig)
 
 

@@ -62,14 +62,17 @@ def set_id_state(state: tuple[itertools.count, str]) -> None:
     _counter, _space = state
 
 
-def figure_svg(fig: Figure) -> str:
+def figure_svg(fig: Figure, trim: bool = True) -> str:
     """The figure as an ``<svg>`` element; closes the figure.
 
     Ids are prefixed per figure so several inline SVGs never share one, and the RDF metadata
-    (which names external vocabularies) is dropped.
+    (which names external vocabularies) is dropped. ``trim`` fits the canvas to what is
+    drawn (a label longer than its margin stays whole); without it the figure keeps its
+    size, for figures whose labels are all known (one draw fewer).
     """
     buf = io.StringIO()
-    fig.savefig(buf, format="svg", metadata={"Date": None}, bbox_inches="tight")
+    fig.savefig(buf, format="svg", metadata={"Date": None},
+                bbox_inches="tight" if trim else None)
     plt.close(fig)
     text = buf.getvalue()
     text = text[text.index("<svg"):]
@@ -79,6 +82,18 @@ def figure_svg(fig: Figure) -> str:
     text = re.sub(r'href="#([^"]+)"', lambda m: f'href="#{prefix}{m.group(1)}"', text)
     text = re.sub(r"url\(#([^)]+)\)", lambda m: f"url(#{prefix}{m.group(1)})", text)
     return text.replace("<svg ", '<svg class="plot" role="img" ', 1)
+
+
+def fixed_layout(fig: Figure, left: float, right: float, top: float, bottom: float,
+                 wspace: float = 0.2, hspace: float = 0.2) -> None:
+    """Margins in inches (gaps as shares of a panel, as matplotlib's ``wspace``/``hspace``).
+
+    ``tight_layout`` measures every tick label to find them, half of drawing a figure of
+    many panels; the report's figures pass what it found for them instead.
+    """
+    width, height = fig.get_figwidth(), fig.get_figheight()
+    fig.subplots_adjust(left=left / width, right=1 - right / width, top=1 - top / height,
+                        bottom=bottom / height, wspace=wspace, hspace=hspace)
 
 
 def new_figure(width: float, height: float, nrows: int = 1, ncols: int = 1, **kw):
