@@ -56,6 +56,12 @@ def compare(old: Path, new: Path) -> str:
             f"only new: {len(set(b) - set(a))}")
     for key in differ[:5]:
         text += f"\n    differs: {' / '.join(key)}"
+    # Per navigator: runs of a navigator both trees ship unchanged (the baselines) should
+    # be identical; a policy retrained since cannot be.
+    for nav in sorted({k[1] for k in both}):
+        mine = [k for k in both if k[1] == nav]
+        text += (f"\n    {nav}: {sum(k in same for k in mine)} of {len(mine)} "
+                 f"runs identical")
     return text
 
 
