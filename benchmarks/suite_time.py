@@ -1,6 +1,7 @@
 """Wall time of the test suite, run as each tree's README says, this tree beside another commit.
 
     python benchmarks/suite_time.py --against COMMIT [--repeats 1] [--new-first]
+        [--same-tests]
 
 Checks out COMMIT (a git worktree), then runs the test command of each tree's Quick start
 (the README line that starts with ``pytest``, as CI runs it) in that tree, with that tree's
@@ -8,7 +9,9 @@ code on PYTHONPATH, alternating old and new ``--repeats`` times each. Before tim
 tree's suite is collected (``--collect-only``) and the two sets of test ids compared: the
 target (issue 26) is the same tests, all passing, in at least half the time. Prints each
 run's wall and CPU seconds (the children's, from getrusage), the load average at its start
-and end, the summary line pytest printed, and the ratio of the best times.
+and end, the summary line pytest printed, and the ratio of the best times. A newer tree
+usually has more tests: ``--same-tests`` runs both commands on the ids both trees collect
+alone (pytest's ``@file`` argument), so the two runs are the same tests.
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ import resource
 import shlex
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -79,8 +83,10 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=1)
     parser.add_argument("--new-first", action="store_true",
                         help="start with this tree (then alternate)")
+    parser.add_argument("--same-tests", action="store_true",
+                        help="both trees run only the test ids both collect")
     args = parser.parse_args()
-    with checkout(args.against) as old_tree:
+    with checkout(args.against) as old_tree, tempfile.TemporaryDirectory() as tmp:
         trees = {"old": old_tree, "new": ROOT}
         commands = {name: test_command(tree) for name, tree in trees.items()}
         ids = {name: collected(tree) for name, tree in trees.items()}
@@ -89,6 +95,13 @@ def main() -> None:
         same = ids["old"] == ids["new"]
         print(f"collected: old {len(ids['old'])} tests, new {len(ids['new'])}; "
               f"{'the same ids' if same else 'ids differ'}", flush=True)
+        if args.same_tests:
+            common = Path(tmp) / "ids.txt"
+            common.write_text("\n".join(sorted(ids["old"] & ids["new"])) + "\n")
+            commands = {name: [*cmd, f"@{common}"] for name, cmd in commands.items()}
+            same = True
+            print(f"--same-tests: both run the {len(ids['old'] & ids['new'])} ids both "
+                  "collect", flush=True)
         for name in ("old", "new"):
             other = "new" if name == "old" else "old"
             for test_id in sorted(ids[name] - ids[other])[:10]:
